@@ -9,6 +9,7 @@
 #include "test_main.h"
 
 int ts_fmt_double(char* buf, double x);
+int ts_fmt_digits8(char* p, unsigned x);
 
 static void layout(void** state) {
   (void)state;
@@ -88,9 +89,77 @@ static void round_trip_and_shortest(void** state) {
   }
 }
 
+// the eight-digit conversion behind ts_fmt_double, for every x < 10^8
+static void digits8_every_value(void** state) {
+  (void)state;
+  char want[9] = "00000000", got[9];
+  for (unsigned x = 0; x < 100000000u; x++) {
+    int zeros = ts_fmt_digits8(got, x);
+    int z = 0;
+    while (z < 8 && want[z] == '0') z++;
+    if (memcmp(got, want, 8) != 0 || zeros != z)
+      fail_msg("%u: got '%.8s' (%d leading zeros), want '%.8s' (%d)", x, got, zeros, want, z);
+    for (int i = 7; i >= 0 && ++want[i] > '9'; i--) want[i] = '0';  // the next x in decimal
+  }
+}
+
+// the layout of ts_fmt_double against one built from printf's digits: the fewest "%.*e" digits
+// that read back, placed by the rules of fmt_double.cc, over 1 to 17 digits and every exponent
+static void layout_against_printf(void** state) {
+  (void)state;
+  uint64_t s = 0x9E3779B97F4A7C15ULL;
+  for (int i = 0; i < 200000; i++) {
+    s ^= s << 13, s ^= s >> 7, s ^= s << 17;
+    double x;
+    memcpy(&x, &s, sizeof x);
+    if (i % 2) x = ldexp((double)(s >> 11), (int)(s % 120) - 100) * (i % 4 == 1 ? 1 : -1);
+    if (i % 5 == 0) x = (double)(int64_t)(s % 100000000000ULL) * pow(10.0, (int)(s >> 58) - 40);
+    if (!isfinite(x) || x == 0) continue;
+    char e[40], want[64], got[40];
+    int p = 0;
+    for (; p < 17; p++) {
+      snprintf(e, sizeof e, "%.*e", p, x);
+      if (strtod(e, NULL) == x) break;
+    }
+    // e is [-]d[.ddd]e(+|-)XX: its digits and exponent
+    char dig[24];
+    int L = 0, neg = e[0] == '-';
+    const char* c = e + neg;
+    for (; *c != 'e'; c++)
+      if (*c != '.') dig[L++] = *c;
+    int ex = atoi(c + 1);
+    while (L > 1 && dig[L - 1] == '0') L--;
+    char* w = want;
+    if (neg) *w++ = '-';
+    if (ex >= -5 && ex < 17) {
+      int point = ex + 1;
+      if (point <= 0) {
+        w += sprintf(w, "0.");
+        for (int k = 0; k < -point; k++) *w++ = '0';
+        for (int k = 0; k < L; k++) *w++ = dig[k];
+      } else {
+        for (int k = 0; k < (L > point ? L : point); k++) {
+          if (k == point) *w++ = '.';
+          *w++ = k < L ? dig[k] : '0';
+        }
+      }
+      *w = '\0';
+    } else {
+      *w++ = dig[0];
+      if (L > 1) *w++ = '.', memcpy(w, dig + 1, (size_t)(L - 1)), w += L - 1;
+      sprintf(w, "e%d", ex);
+    }
+    int n = ts_fmt_double(got, x);
+    if (strcmp(got, want) != 0 || n != (int)strlen(got))
+      fail_msg("%.17g: got '%s', printf's digits give '%s'", x, got, want);
+  }
+}
+
 static const struct CMUnitTest tests[] = {
     cmocka_unit_test(layout),
     cmocka_unit_test(round_trip_and_shortest),
+    cmocka_unit_test(digits8_every_value),
+    cmocka_unit_test(layout_against_printf),
 };
 
 TS_TEST_MAIN(tests)

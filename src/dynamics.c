@@ -16,7 +16,19 @@
 #include "spatial.h"
 #include "torquesize/dynamics.h"
 
-#define TS_LANES 4  // samples evaluated together by the batch routines
+// samples evaluated together by the batch routines: 4 for Newton-Euler (loops over lanes),
+// a vector register's doubles for Lagrange-Euler (vector types)
+#define TS_LANES 4
+#if defined(__AVX__)
+#define TS_VLANES 4
+#else
+#define TS_VLANES 2
+#endif
+#if defined(__GNUC__) || defined(__clang__)
+#define TS_VEC 1  // the compiler's vector types (le_lanes)
+#else
+#define TS_VEC 0
+#endif
 
 struct ts_dyn_ws {
   int n;
@@ -39,10 +51,10 @@ struct ts_dyn_ws {
   double (*bE)[9][TS_LANES];
   double (*br)[3][TS_LANES];
   double (*bf)[6][TS_LANES];
-  double (*lR)[9][TS_LANES], (*lp)[3][TS_LANES], (*lS)[6][TS_LANES];  // Lagrange-Euler in lanes
-  double (*lbm)[13][TS_LANES], (*lbc)[13][TS_LANES];
-  double (*lu)[6][TS_LANES], (*lv)[6][TS_LANES], (*lz)[6][TS_LANES], (*lqc)[6][TS_LANES];
-  double (*ltmp)[TS_LANES];
+  // Lagrange-Euler in lanes: axis, body inertia, sum of S_j qdd_j over j < i, J_i qd, Jdot_i qd
+  double (*lS)[6][TS_VLANES], (*lbm)[13][TS_VLANES], (*lpre)[6][TS_VLANES];
+  double (*lv)[6][TS_VLANES], (*lz)[6][TS_VLANES];
+  double (*lsum)[6][TS_VLANES];  // scratch: the three terms before they are added
 };
 
 const char* ts_method_name(ts_method m) {
@@ -73,7 +85,7 @@ ts_dyn_ws* ts_dyn_ws_create(const ts_model* m) {
   if (!m || m->n < 1 || m->n > TS_MAX_DOF) return NULL;
   size_t n = (size_t)m->n;
   size_t per = 9 + 3 + 6 + 9 + 3 + 6 + 13 + 13 + 6 + 6 + 6 + 6 + 4 + 18 * TS_LANES +
-               (9 + 3 + 6 + 13 + 13 + 6 + 6 + 6 + 6 + 1) * TS_LANES;
+               (6 + 13 + 6 + 6 + 6 + 6) * TS_VLANES;
   ts_dyn_ws* w = calloc(1, sizeof *w + per * n * sizeof(double));
   if (!w) return NULL;
   w->n = m->n;
@@ -96,16 +108,12 @@ ts_dyn_ws* ts_dyn_ws_create(const ts_model* m) {
   TS_TAKE(bE, 9 * TS_LANES);
   TS_TAKE(br, 3 * TS_LANES);
   TS_TAKE(bf, 6 * TS_LANES);
-  TS_TAKE(lR, 9 * TS_LANES);
-  TS_TAKE(lp, 3 * TS_LANES);
-  TS_TAKE(lS, 6 * TS_LANES);
-  TS_TAKE(lbm, 13 * TS_LANES);
-  TS_TAKE(lbc, 13 * TS_LANES);
-  TS_TAKE(lu, 6 * TS_LANES);
-  TS_TAKE(lv, 6 * TS_LANES);
-  TS_TAKE(lz, 6 * TS_LANES);
-  TS_TAKE(lqc, 6 * TS_LANES);
-  TS_TAKE(ltmp, TS_LANES);
+  TS_TAKE(lS, 6 * TS_VLANES);
+  TS_TAKE(lbm, 13 * TS_VLANES);
+  TS_TAKE(lpre, 6 * TS_VLANES);
+  TS_TAKE(lv, 6 * TS_VLANES);
+  TS_TAKE(lz, 6 * TS_VLANES);
+  TS_TAKE(lsum, 6 * TS_VLANES);
   w->tmp = b;
 #undef TS_TAKE
   return w;
@@ -411,193 +419,267 @@ static void rne_lanes(const ts_model* m, ts_dyn_ws* w, double* out, size_t ostri
   }
 }
 
-// --- Lagrange-Euler in lanes: the operations of le_kinematics and ts_dyn_le, in their order ---
+#undef FOR_L
+#undef LN
+
+//------------------------------------------------------------------------------------------------
+// Lagrange-Euler on TS_VLANES samples at once
+//
+// le_lanes does the operations of le_kinematics and ts_dyn_le in the same order on every lane, so
+// its results are theirs bit for bit (the build keeps floating-point contraction off). It is
+// written with the compiler's vector type (GCC and Clang), as the loops over lanes of rne_lanes'
+// kind were mostly left scalar here by the vectoriser: a vd holds one number of every lane, and
+// its operators act lane by lane, each as the scalar operation would. TS_VLANES is the width of
+// the machine's vectors (2 doubles with SSE2, 4 with AVX): wider vectors, split into halves, run
+// out of registers (4 lanes on SSE2 took 1.3 times as long as the plain loops). Without vector
+// types the batch runs the one-sample routine.
+//------------------------------------------------------------------------------------------------
+
+#if TS_VEC
+#define LN TS_VLANES
+#define FOR_L for (int l = 0; l < LN; l++)
+
+// unaligned: the workspace and the caller's arrays are only aligned to a double; vd values pass
+// by pointer only, as arguments or results they would have an ABI that depends on the
+// instruction set
+typedef double vd __attribute__((vector_size(LN * sizeof(double)), aligned(sizeof(double))));
+typedef long long vl __attribute__((vector_size(LN * sizeof(double)), aligned(sizeof(double))));
+
+// lane l of *r = x[l * stride]
+static inline void v_gather(vd* r, const double* x, size_t stride) {
+  FOR_L (*r)[l] = x[(size_t)l * stride];
+}
+
+// x[l * stride] = lane l of *v
+static inline void v_scatter(double* x, size_t stride, const vd* v) {
+  FOR_L x[(size_t)l * stride] = (*v)[l];
+}
+
+// ts_sincos_fast on every lane, its selections by masks
+static inline void v_sincos_fast(const vd* xp, vd* s_out, vd* c_out) {
+  const vd x = *xp;
+  const double invpio2 = 6.36619772367581382433e-01, pio2_1 = 1.57079632673412561417e+00,
+               pio2_2 = 6.07710050630396597660e-11, pio2_2t = 2.02226624879595063154e-21,
+               magic = 6755399441055744.0;
+  vd fn = (x * invpio2 + magic) - magic;
+  vd r = ((x - fn * pio2_1) - fn * pio2_2) - fn * pio2_2t;
+  vd z = r * r;
+  const double S1 = -1.66666666666666324348e-01, S2 = 8.33333333332248946124e-03,
+               S3 = -1.98412698298579493134e-04, S4 = 2.75573137070700676789e-06,
+               S5 = -2.50507602534068634195e-08, S6 = 1.58969099521155010221e-10;
+  const double C1 = 4.16666666666666019037e-02, C2 = -1.38888888888741095749e-03,
+               C3 = 2.48015872894767294178e-05, C4 = -2.75573143513906633035e-07,
+               C5 = 2.08757232129817482790e-09, C6 = -1.13596475577881948265e-11;
+  vd ps = S2 + z * (S3 + z * (S4 + z * (S5 + z * S6)));
+  vd sr = r + (z * r) * (S1 + z * ps);
+  vd pc = z * (C1 + z * (C2 + z * (C3 + z * (C4 + z * (C5 + z * C6)))));
+  vd hz = 0.5 * z, w = 1.0 - hz;
+  vd cr = w + (((1.0 - w) - hz) + z * pc);
+  const vd zero = {0}, one = zero + 1.0;
+  vd h = fn * 0.25, rh = (h + magic) - magic;
+  vd fl = rh - (vd)((vl)one & (vl)(rh > h));  // rh - 1 or rh - 0 (= rh)
+  vd m = fn - 4.0 * fl;
+  vl odd = (vl)(m == 1.0) | (vl)(m == 3.0), neg_s = (vl)(m >= 2.0),
+     neg_c = (vl)(m == 1.0) | (vl)(m == 2.0), sign = (vl)(zero * -1.0);  // -0.0: the sign bit
+  vl sv = ((vl)cr & odd) | ((vl)sr & ~odd), cv = ((vl)sr & odd) | ((vl)cr & ~odd);
+  *s_out = (vd)(sv ^ (sign & neg_s));  // -s flips the sign bit, as xor does
+  *c_out = (vd)(cv ^ (sign & neg_c));
+}
+
+// ts_sincos of every lane: the vector path when every lane is in its range
+static inline void v_sincos(const vd* x, vd* s, vd* c) {
+  int fast = 1;
+  FOR_L fast &= fabs((*x)[l]) <= TS_SINCOS_FAST_MAX;
+  if (fast) {
+    v_sincos_fast(x, s, c);
+  } else {
+    FOR_L {
+      double sl, cl;
+      ts_sincos((*x)[l], &sl, &cl);
+      (*s)[l] = sl, (*c)[l] = cl;
+    }
+  }
+}
+
+// res = a x b (res may alias a or b)
+static inline void v_cross(vd res[3], const vd a[3], const vd b[3]) {
+  vd x = a[1] * b[2] - a[2] * b[1];
+  vd y = a[2] * b[0] - a[0] * b[2];
+  vd z = a[0] * b[1] - a[1] * b[0];
+  res[0] = x, res[1] = y, res[2] = z;
+}
+
+// res = E v (res may alias v)
+static inline void v_mulv(vd res[3], const vd E[9], const vd v[3]) {
+  vd x = E[0] * v[0] + E[1] * v[1] + E[2] * v[2];
+  vd y = E[3] * v[0] + E[4] * v[1] + E[5] * v[2];
+  vd z = E[6] * v[0] + E[7] * v[1] + E[8] * v[2];
+  res[0] = x, res[1] = y, res[2] = z;
+}
 
 // res = A B for a constant B (res may not alias A)
-static inline void l_m3_mul_c(double res[9][LN], double A[9][LN], const double B[9]) {
+static inline void v_m3_mul_c(vd res[9], const vd A[9], const double B[9]) {
   for (int i = 0; i < 3; i++) {
     for (int j = 0; j < 3; j++) {
-      FOR_L res[3 * i + j][l] =
-          A[3 * i][l] * B[j] + A[3 * i + 1][l] * B[3 + j] + A[3 * i + 2][l] * B[6 + j];
+      res[3 * i + j] = A[3 * i] * B[j] + A[3 * i + 1] * B[3 + j] + A[3 * i + 2] * B[6 + j];
     }
   }
 }
 
 // res = A v for a constant v
-static inline void l_m3_mulv_c(double res[3][LN], double A[9][LN], const double v[3]) {
-  FOR_L {
-    double x = A[0][l] * v[0] + A[1][l] * v[1] + A[2][l] * v[2];
-    double y = A[3][l] * v[0] + A[4][l] * v[1] + A[5][l] * v[2];
-    double z = A[6][l] * v[0] + A[7][l] * v[1] + A[8][l] * v[2];
-    res[0][l] = x, res[1][l] = y, res[2][l] = z;
-  }
+static inline void v_m3_mulv_c(vd res[3], const vd A[9], const double v[3]) {
+  vd x = A[0] * v[0] + A[1] * v[1] + A[2] * v[2];
+  vd y = A[3] * v[0] + A[4] * v[1] + A[5] * v[2];
+  vd z = A[6] * v[0] + A[7] * v[1] + A[8] * v[2];
+  res[0] = x, res[1] = y, res[2] = z;
 }
 
 // crm, crf, inertia_mul and dot6 lane by lane
-static inline void l_crm(double res[6][LN], double a[6][LN], double b[6][LN]) {
-  double t1[3][LN], t2[3][LN], t3[3][LN];
-  l_cross(t1, a, b);
-  l_cross(t2, a, b + 3);
-  l_cross(t3, a + 3, b);
-  for (int k = 0; k < 3; k++) FOR_L res[k][l] = t1[k][l], res[3 + k][l] = t2[k][l] + t3[k][l];
+static inline void v_crm(vd res[6], const vd a[6], const vd b[6]) {
+  vd t1[3], t2[3], t3[3];
+  v_cross(t1, a, b);
+  v_cross(t2, a, b + 3);
+  v_cross(t3, a + 3, b);
+  for (int k = 0; k < 3; k++) res[k] = t1[k], res[3 + k] = t2[k] + t3[k];
 }
 
-static inline void l_crf(double res[6][LN], double a[6][LN], double f[6][LN]) {
-  double t1[3][LN], t2[3][LN], t3[3][LN];
-  l_cross(t1, a, f);
-  l_cross(t2, a + 3, f + 3);
-  l_cross(t3, a, f + 3);
-  for (int k = 0; k < 3; k++) FOR_L res[k][l] = t1[k][l] + t2[k][l], res[3 + k][l] = t3[k][l];
+static inline void v_crf(vd res[6], const vd a[6], const vd f[6]) {
+  vd t1[3], t2[3], t3[3];
+  v_cross(t1, a, f);
+  v_cross(t2, a + 3, f + 3);
+  v_cross(t3, a, f + 3);
+  for (int k = 0; k < 3; k++) res[k] = t1[k] + t2[k], res[3 + k] = t3[k];
 }
 
-static inline void l_inertia_mul(double res[6][LN], double b[13][LN], double v[6][LN]) {
-  double Iw[3][LN], hv[3][LN], hw[3][LN];
-  l_mulv(Iw, b + 4, v);
-  l_cross(hv, b + 1, v + 3);
-  l_cross(hw, b + 1, v);
-  for (int k = 0; k < 3; k++) {
-    FOR_L res[k][l] = Iw[k][l] + hv[k][l], res[3 + k][l] = b[0][l] * v[3 + k][l] - hw[k][l];
-  }
+static inline void v_inertia_mul(vd res[6], const vd b[13], const vd v[6]) {
+  vd Iw[3], hv[3], hw[3];
+  v_mulv(Iw, b + 4, v);
+  v_cross(hv, b + 1, v + 3);
+  v_cross(hw, b + 1, v);
+  for (int k = 0; k < 3; k++) res[k] = Iw[k] + hv[k], res[3 + k] = b[0] * v[3 + k] - hw[k];
 }
 
-static inline void l_dot6(double out[LN], double a[6][LN], double b[6][LN]) {
-  FOR_L out[l] = a[0][l] * b[0][l] + a[1][l] * b[1][l] + a[2][l] * b[2][l] + a[3][l] * b[3][l] +
-                 a[4][l] * b[4][l] + a[5][l] * b[5][l];
+static inline void v_dot6(vd* r, const vd a[6], const vd b[6]) {
+  *r = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3] + a[4] * b[4] + a[5] * b[5];
 }
 
 // ts_dyn_le for samples l = 0 .. LN-1 (inputs at q + l * n); Mqdd, Cqd and G of lane l go to
-// out + l * ostride + {0, n, 2 n}
+// out + l * ostride + {0, n, 2 n}. One pass out along the chain (pose, axis S_i, body inertia,
+// the sum of S_j qdd_j over j < i, v_i = J_i qd, z_i = Jdot_i qd) and one back (the composite
+// inertia and the three terms).
 static void le_lanes(const ts_model* m, ts_dyn_ws* w, double* out, size_t ostride,
                      const double* q, const double* qd, const double* qdd) {
   const int n = m->n;
   const size_t un = (size_t)n;
-  double Rprev[9][LN], pprev[3][LN];
-  for (int k = 0; k < 9; k++) FOR_L Rprev[k][l] = (k % 4 == 0) ? 1.0 : 0.0;
-  for (int k = 0; k < 3; k++) FOR_L pprev[k][l] = 0.0;
+  vd(*lS)[6] = (vd(*)[6])w->lS, (*lbm)[13] = (vd(*)[13])w->lbm;
+  vd(*lpre)[6] = (vd(*)[6])w->lpre, (*lv)[6] = (vd(*)[6])w->lv, (*lz)[6] = (vd(*)[6])w->lz;
+  const vd zero = {0}, one = zero + 1.0;
+  vd Rprev[9], pprev[3], pre[6], vp[6], zp[6];
+  for (int k = 0; k < 9; k++) Rprev[k] = (k % 4 == 0) ? one : zero;
+  for (int k = 0; k < 3; k++) pprev[k] = zero;
+  for (int k = 0; k < 6; k++) pre[k] = vp[k] = zp[k] = zero;
   for (int i = 0; i < n; i++) {
     const ts_joint* j = &m->joints[i];
     const ts_joint_derived* d = &j->dv;
-    double(*R)[LN] = w->lR[i];
-    double(*p)[LN] = w->lp[i];
-    double(*S)[LN] = w->lS[i];
-    double t[3][LN], qi[LN];
-    FOR_L qi[l] = q[(size_t)l * un + (size_t)i];
-    l_m3_mul_c(R, Rprev, d->X_R);
-    l_m3_mulv_c(t, Rprev, d->X_p);
-    for (int k = 0; k < 3; k++) FOR_L p[k][l] = pprev[k][l] + t[k][l];
+    vd R[9], p[3], t[3];
+    vd* S = lS[i];
+    vd qi;
+    v_gather(&qi, q + i, un);
+    v_m3_mul_c(R, Rprev, d->X_R);
+    v_m3_mulv_c(t, Rprev, d->X_p);
+    for (int k = 0; k < 3; k++) p[k] = pprev[k] + t[k];
     if (j->type == TS_JOINT_REVOLUTE) {
-      double c[LN], sn[LN];
-      lane_sincos(qi, sn, c);
+      vd c, sn;
+      v_sincos(&qi, &sn, &c);
       for (int row = 0; row < 3; row++) {
-        FOR_L {
-          double x = R[3 * row][l], y = R[3 * row + 1][l];
-          R[3 * row][l] = c[l] * x + sn[l] * y;
-          R[3 * row + 1][l] = -sn[l] * x + c[l] * y;
-        }
+        vd x = R[3 * row], y = R[3 * row + 1];
+        R[3 * row] = c * x + sn * y;
+        R[3 * row + 1] = -sn * x + c * y;
       }
     } else {
-      FOR_L {
-        p[0][l] += R[2][l] * qi[l];
-        p[1][l] += R[5][l] * qi[l];
-        p[2][l] += R[8][l] * qi[l];
-      }
+      p[0] += R[2] * qi;
+      p[1] += R[5] * qi;
+      p[2] += R[8] * qi;
     }
-    double zax[3][LN];
-    FOR_L zax[0][l] = R[2][l], zax[1][l] = R[5][l], zax[2][l] = R[8][l];
+    vd zax[3] = {R[2], R[5], R[8]};
     if (j->type == TS_JOINT_REVOLUTE) {
-      for (int k = 0; k < 3; k++) FOR_L S[k][l] = zax[k][l];
-      l_cross(S + 3, p, zax);
+      for (int k = 0; k < 3; k++) S[k] = zax[k];
+      v_cross(S + 3, p, zax);
     } else {
-      for (int k = 0; k < 3; k++) FOR_L S[k][l] = 0.0, S[3 + k][l] = zax[k][l];
+      for (int k = 0; k < 3; k++) S[k] = zero, S[3 + k] = zax[k];
     }
     // ts_body_transform lane by lane; the body's own parameters are constant
-    double(*b)[LN] = w->lbm[i];
+    vd* b = lbm[i];
     const double mass = d->mass;
-    FOR_L b[0][l] = mass;
-    double RI[9][LN], hA[3][LN], dd[LN];
-    l_m3_mul_c(RI, R, d->I_o);
+    b[0] = zero + mass;
+    vd RI[9], hA[3];
+    v_m3_mul_c(RI, R, d->I_o);
     for (int a = 0; a < 3; a++) {
       for (int c2 = a; c2 < 3; c2++) {
-        FOR_L b[4 + 3 * a + c2][l] = b[4 + 3 * c2 + a][l] = RI[3 * a][l] * R[3 * c2][l] +
-                                                          RI[3 * a + 1][l] * R[3 * c2 + 1][l] +
-                                                          RI[3 * a + 2][l] * R[3 * c2 + 2][l];
+        b[4 + 3 * a + c2] = b[4 + 3 * c2 + a] =
+            RI[3 * a] * R[3 * c2] + RI[3 * a + 1] * R[3 * c2 + 1] + RI[3 * a + 2] * R[3 * c2 + 2];
       }
     }
-    l_m3_mulv_c(hA, R, d->h);
-    FOR_L dd[l] = 2.0 * (hA[0][l] * p[0][l] + hA[1][l] * p[1][l] + hA[2][l] * p[2][l]) +
-                  mass * (p[0][l] * p[0][l] + p[1][l] * p[1][l] + p[2][l] * p[2][l]);
+    v_m3_mulv_c(hA, R, d->h);
+    vd dd = 2.0 * (hA[0] * p[0] + hA[1] * p[1] + hA[2] * p[2]) +
+            mass * (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
     for (int a = 0; a < 3; a++) {
       for (int c2 = 0; c2 < 3; c2++) {
-        FOR_L b[4 + 3 * a + c2][l] =
-            b[4 + 3 * a + c2][l] -
-            (hA[a][l] * p[c2][l] + p[a][l] * hA[c2][l] + mass * p[a][l] * p[c2][l]);
+        b[4 + 3 * a + c2] = b[4 + 3 * a + c2] - (hA[a] * p[c2] + p[a] * hA[c2] + mass * p[a] * p[c2]);
       }
-      FOR_L b[4 + 4 * a][l] += dd[l];
+      b[4 + 4 * a] += dd;
     }
-    for (int a = 0; a < 3; a++) FOR_L b[1 + a][l] = hA[a][l] + mass * p[a][l];
+    for (int a = 0; a < 3; a++) b[1 + a] = hA[a] + mass * p[a];
     memcpy(Rprev, R, sizeof Rprev);
     memcpy(pprev, p, sizeof pprev);
+    // the sum over j < i of S_j qdd_j, for the pass back
+    memcpy(lpre[i], pre, sizeof pre);
+    vd qddi, qdi;
+    v_gather(&qddi, qdd + i, un);
+    v_gather(&qdi, qd + i, un);
+    for (int k = 0; k < 6; k++) pre[k] += S[k] * qddi;
+    // v_i = v_(i-1) + S_i qd_i, z_i = z_(i-1) + v_i x S_i qd_i
+    vd sq[6], c[6];
+    for (int k = 0; k < 6; k++) sq[k] = S[k] * qdi, vp[k] = vp[k] + sq[k];
+    v_crm(c, vp, sq);
+    for (int k = 0; k < 6; k++) zp[k] = zp[k] + c[k];
+    memcpy(lv[i], vp, sizeof vp);
+    memcpy(lz[i], zp, sizeof zp);
   }
+  // back: Ic_i = I_i + Ic_(i+1); (M qdd)_i = S_i' (sum over j >= i of Ic_j S_j qdd_j) +
+  // (Ic_i S_i)' (sum over j < i of S_j qdd_j); G_i = -S_i' Ic_i [0; g]; (C qd)_i = S_i' qc_i
+  vd Ic[13], suf[6], qs[6], ag[6];
+  for (int k = 0; k < 13; k++) Ic[k] = zero;
+  for (int k = 0; k < 6; k++) suf[k] = qs[k] = zero;
+  for (int k = 0; k < 3; k++) ag[k] = zero, ag[3 + k] = zero + m->gravity[k];
   for (int i = n - 1; i >= 0; i--) {
-    for (int k = 0; k < 13; k++) {
-      FOR_L w->lbc[i][k][l] = w->lbm[i][k][l] + (i + 1 < n ? w->lbc[i + 1][k][l] : 0.0);
-    }
-    l_inertia_mul(w->lu[i], w->lbc[i], w->lS[i]);
-  }
-  // M qdd: S_i' (sum over j >= i of Ic_j S_j qdd_j), then + (Ic_i S_i)' (sum over j < i)
-  double suf[6][LN], pre[6][LN], dt[LN];
-  for (int k = 0; k < 6; k++) FOR_L suf[k][l] = pre[k][l] = 0.0;
-  for (int i = n - 1; i >= 0; i--) {
-    double qq[LN];
-    FOR_L qq[l] = qdd[(size_t)l * un + (size_t)i];
-    for (int k = 0; k < 6; k++) FOR_L suf[k][l] += w->lu[i][k][l] * qq[l];
-    l_dot6(w->ltmp[i], w->lS[i], suf);
-  }
-  for (int i = 0; i < n; i++) {
-    double qq[LN];
-    FOR_L qq[l] = qdd[(size_t)l * un + (size_t)i];
-    l_dot6(dt, w->lu[i], pre);
-    FOR_L out[(size_t)l * ostride + (size_t)i] = w->ltmp[i][l] + dt[l];
-    for (int k = 0; k < 6; k++) FOR_L pre[k][l] += w->lS[i][k][l] * qq[l];
-  }
-  // G_i = -S_i' Ic_i [0; g]
-  double ag[6][LN];
-  for (int k = 0; k < 3; k++) FOR_L ag[k][l] = 0.0, ag[3 + k][l] = m->gravity[k];
-  for (int i = 0; i < n; i++) {
-    double f[6][LN];
-    l_inertia_mul(f, w->lbc[i], ag);
-    l_dot6(dt, w->lS[i], f);
-    FOR_L out[(size_t)l * ostride + 2 * un + (size_t)i] = -dt[l];
-  }
-  // C qd = S_i' qc_i
-  double vp[6][LN], zp[6][LN];
-  for (int k = 0; k < 6; k++) FOR_L vp[k][l] = zp[k][l] = 0.0;
-  for (int i = 0; i < n; i++) {
-    double sq[6][LN], c[6][LN], qq[LN];
-    FOR_L qq[l] = qd[(size_t)l * un + (size_t)i];
-    for (int k = 0; k < 6; k++) {
-      FOR_L sq[k][l] = w->lS[i][k][l] * qq[l], w->lv[i][k][l] = vp[k][l] + sq[k][l];
-    }
-    l_crm(c, w->lv[i], sq);
-    for (int k = 0; k < 6; k++) FOR_L w->lz[i][k][l] = zp[k][l] + c[k][l];
-    memcpy(vp, w->lv[i], sizeof vp);
-    memcpy(zp, w->lz[i], sizeof zp);
-  }
-  double qs[6][LN];
-  for (int k = 0; k < 6; k++) FOR_L qs[k][l] = 0.0;
-  for (int i = n - 1; i >= 0; i--) {
-    double Iv[6][LN], vIv[6][LN], Iz[6][LN];
-    l_inertia_mul(Iv, w->lbm[i], w->lv[i]);
-    l_crf(vIv, w->lv[i], Iv);
-    l_inertia_mul(Iz, w->lbm[i], w->lz[i]);
-    for (int k = 0; k < 6; k++) FOR_L qs[k][l] += vIv[k][l] + Iz[k][l];
-    l_dot6(dt, w->lS[i], qs);
-    FOR_L out[(size_t)l * ostride + un + (size_t)i] = dt[l];
+    const vd* S = lS[i];
+    const vd* b = lbm[i];
+    vd u[6], f[6], qddi, d1, d2;
+    for (int k = 0; k < 13; k++) Ic[k] = b[k] + Ic[k];
+    v_inertia_mul(u, Ic, S);
+    v_gather(&qddi, qdd + i, un);
+    for (int k = 0; k < 6; k++) suf[k] += u[k] * qddi;
+    v_dot6(&d1, S, suf);
+    v_dot6(&d2, u, lpre[i]);
+    d1 = d1 + d2;
+    v_scatter(out + i, ostride, &d1);
+    v_inertia_mul(f, Ic, ag);
+    v_dot6(&d1, S, f);
+    d1 = -d1;
+    v_scatter(out + 2 * un + i, ostride, &d1);
+    vd Iv[6], vIv[6], Iz[6];
+    v_inertia_mul(Iv, b, lv[i]);
+    v_crf(vIv, lv[i], Iv);
+    v_inertia_mul(Iz, b, lz[i]);
+    for (int k = 0; k < 6; k++) qs[k] += vIv[k] + Iz[k];
+    v_dot6(&d1, S, qs);
+    v_scatter(out + un + i, ostride, &d1);
   }
 }
-
 #undef FOR_L
 #undef LN
+#endif  // TS_VEC
 
 //------------------------------------------------------------------------------------------------
 // Lagrange-Euler (base frame, link Jacobians)
@@ -911,26 +993,28 @@ void ts_dyn_inverse_batch(const ts_model* m, ts_dyn_ws* w, ts_method method, siz
       }
     }
   }
+#if TS_VEC
   if (method == TS_METHOD_LE) {
-    for (; k + TS_LANES <= ns; k += TS_LANES) {
+    for (; k + TS_VLANES <= ns; k += TS_VLANES) {
       const double *qk = q + k * n, *qdk = qd + k * n, *qddk = qdd + k * n;
       if (terms) {
         // Mqdd, Cqd, G are the inertial, Coriolis and gravity terms, in that order
         le_lanes(m, w, terms + k * tn + TS_TERM_INERTIAL * n, tn, qk, qdk, qddk);
       } else {
-        double* s3 = &w->lqc[0][0][0];  // scratch of TS_LANES x 3 n (le_lanes does not use it)
+        double* s3 = &w->lsum[0][0][0];  // TS_VLANES x 3 n
         le_lanes(m, w, s3, 3 * n, qk, qdk, qddk);
-        for (size_t l = 0; l < TS_LANES; l++) {
+        for (size_t l = 0; l < TS_VLANES; l++) {
           const double* sl = s3 + l * 3 * n;
           for (size_t i = 0; i < n; i++) tau[(k + l) * n + i] = sl[i] + sl[n + i] + sl[2 * n + i];
         }
       }
-      for (size_t l = k; l < k + TS_LANES; l++) {
+      for (size_t l = k; l < k + TS_VLANES; l++) {
         joint_terms(m, tau + l * n, terms ? terms + l * tn : NULL, q + l * n, qd + l * n,
                     qdd + l * n);
       }
     }
   }
+#endif
   for (; k < ns; k++) {
     ts_dyn_inverse(m, w, method, tau + k * n, terms ? terms + k * tn : NULL, q + k * n, qd + k * n,
                    qdd + k * n);

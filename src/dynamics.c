@@ -447,7 +447,7 @@ typedef long long vl __attribute__((vector_size(LN * sizeof(double)), aligned(si
 
 // lane l of *r = x[l * stride]
 static inline void v_gather(vd* r, const double* x, size_t stride) {
-  FOR_L (*r)[l] = x[(size_t)l * stride];
+  FOR_L(*r)[l] = x[(size_t)l * stride];
 }
 
 // x[l * stride] = lane l of *v
@@ -567,8 +567,8 @@ static inline void v_dot6(vd* r, const vd a[6], const vd b[6]) {
 // out + l * ostride + {0, n, 2 n}. One pass out along the chain (pose, axis S_i, body inertia,
 // the sum of S_j qdd_j over j < i, v_i = J_i qd, z_i = Jdot_i qd) and one back (the composite
 // inertia and the three terms).
-static void le_lanes(const ts_model* m, ts_dyn_ws* w, double* out, size_t ostride,
-                     const double* q, const double* qd, const double* qdd) {
+static void le_lanes(const ts_model* m, ts_dyn_ws* w, double* out, size_t ostride, const double* q,
+                     const double* qd, const double* qdd) {
   const int n = m->n;
   const size_t un = (size_t)n;
   vd(*lS)[6] = (vd(*)[6])w->lS, (*lbm)[13] = (vd(*)[13])w->lbm;
@@ -625,7 +625,8 @@ static void le_lanes(const ts_model* m, ts_dyn_ws* w, double* out, size_t ostrid
             mass * (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
     for (int a = 0; a < 3; a++) {
       for (int c2 = 0; c2 < 3; c2++) {
-        b[4 + 3 * a + c2] = b[4 + 3 * a + c2] - (hA[a] * p[c2] + p[a] * hA[c2] + mass * p[a] * p[c2]);
+        b[4 + 3 * a + c2] =
+            b[4 + 3 * a + c2] - (hA[a] * p[c2] + p[a] * hA[c2] + mass * p[a] * p[c2]);
       }
       b[4 + 4 * a] += dd;
     }

@@ -842,8 +842,8 @@ static void whole_trajectory_matches_samples(void** state) {
   ts_model_destroy(m);
 }
 
-// the batch routine (4 samples in lanes for rne, 2 or 4 for le) gives the scalar results bit for bit, with and
-// without the terms, for any number of samples (the remainder runs one by one)
+// the batch routine (4 samples in lanes for rne, 2 or 4 for le) gives the scalar results bit for
+// bit, with and without the terms, for any number of samples (the remainder runs one by one)
 static void batch_equals_scalar_bit_for_bit(void** state) {
   (void)state;
   enum { NS = 39 };

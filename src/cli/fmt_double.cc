@@ -17,9 +17,8 @@ extern "C" int ts_fmt_digits8(char* p, unsigned x);
 static inline std::uint64_t digits8(std::uint32_t x) {
   std::uint64_t a = x + ((1ull << 32) - 10000) * ((x * 109951163ull) >> 40);
   std::uint64_t b = a + ((1ull << 16) - 100) * (((a * 10486) >> 20) & ((0x7Full << 32) | 0x7F));
-  std::uint64_t c =
-      b + ((1ull << 8) - 10) *
-              (((b * 103) >> 10) & ((0xFull << 48) | (0xFull << 32) | (0xFull << 16) | 0xF));
+  std::uint64_t c = b + ((1ull << 8) - 10) * (((b * 103) >> 10) & ((0xFull << 48) | (0xFull << 32) |
+                                                                   (0xFull << 16) | 0xF));
   return c;
 }
 

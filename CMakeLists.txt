@@ -62,12 +62,16 @@ set(TS_SOURCES
   src/report.c
   src/plot.c
   src/text_util.c
+  src/number_parse.cc
 )
 
 # one set of objects, linked into the static and the shared library
 add_library(ts_objects OBJECT ${TS_SOURCES})
 target_include_directories(ts_objects PUBLIC include PRIVATE src)
-target_compile_options(ts_objects PRIVATE ${TS_WARNINGS} ${TS_FLAGS})
+target_compile_options(ts_objects PRIVATE
+  $<$<COMPILE_LANGUAGE:C>:${TS_WARNINGS}>
+  $<$<COMPILE_LANGUAGE:CXX>:-Wall -Wextra -Wpedantic -Werror -fno-exceptions -fno-rtti> ${TS_FLAGS})
+set_target_properties(ts_objects PROPERTIES CXX_STANDARD 11 CXX_EXTENSIONS OFF)
 target_compile_definitions(ts_objects PRIVATE TS_SHARED_BUILD)
 target_link_libraries(ts_objects PUBLIC PkgConfig::FYAML PkgConfig::PLPLOT PkgConfig::NLOPT PkgConfig::XML2 Threads::Threads m)
 

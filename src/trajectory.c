@@ -7,13 +7,14 @@
 #include "torquesize/trajectory.h"
 
 #include <errno.h>
-#include <float.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+
+#include "text_util.h"
 
 #if defined(__GNUC__)
 #define TS_PRINTF(a, b) __attribute__((format(printf, a, b)))
@@ -26,7 +27,6 @@
 #define TS_BUF_INIT ((size_t)1 << 18)     // first size of the line buffer (bytes)
 #define TS_LINE_MAX ((size_t)1 << 26)     // longest line accepted (bytes)
 #define TS_MSG_MAX 512                    // a stored error message
-#define TS_BUF_PAD 8                      // readable bytes kept after the buffer's data
 
 // what a column holds
 enum { COL_T, COL_Q, COL_QD, COL_QDD };
@@ -41,12 +41,10 @@ struct ts_traj_reader {
   char name[TS_COL_MAX][TS_COLNAME_MAX];  // column names, for messages
   unsigned char has_qd[TS_MAX_DOF];       // 1 when joint j has a velocity column
   unsigned char has_qdd[TS_MAX_DOF];      // 1 when joint j has an acceleration column
-  // line buffer: unread bytes are buf[beg .. end); one byte is kept for a final NUL and
-  // TS_BUF_PAD defined bytes follow the data
+  // line buffer: unread bytes are buf[beg .. end); one byte is kept for a final NUL
   char* buf;
   size_t cap, beg, end;
   int eof;
-  int x87;               // x87_usable()
   long line;             // physical line number of the line last taken (1-based)
   long nul_col;          // column of a NUL byte found in the line last taken
   size_t nsamples;       // samples read so far
@@ -128,14 +126,13 @@ static int next_line(ts_traj_reader* r, char** out, size_t* len) {
     }
     if (r->end + 1 >= r->cap) {
       if (r->cap >= TS_LINE_MAX) return -2;
-      char* nb = realloc(r->buf, 2 * r->cap + TS_BUF_PAD);
+      char* nb = realloc(r->buf, 2 * r->cap);
       if (!nb) return -3;
       r->buf = nb;
       r->cap *= 2;
     }
     size_t got = fread(r->buf + r->end, 1, r->cap - 1 - r->end, r->f);
     r->end += got;
-    memset(r->buf + r->end, 0, TS_BUF_PAD);  // defined bytes for the 8-digit loads
     if (got == 0) {
       if (ferror(r->f)) return -1;
       r->eof = 1;
@@ -169,153 +166,6 @@ static ts_status line_fail(ts_traj_reader* r, int rc, char* err, size_t err_sz) 
 //------------------------------------------------------------------------------------------------
 // Numbers
 //------------------------------------------------------------------------------------------------
-
-#if FLT_EVAL_METHOD == 0
-// powers of ten exactly representable as doubles
-static const double pow10_exact[23] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
-                                       1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
-                                       1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
-#endif
-
-// x87 extended precision (64-bit significand, little-endian layout) extends the fast path to
-// mantissas of up to 19 digits
-#if (defined(__x86_64__) || defined(__i386__)) && LDBL_MANT_DIG == 64
-#define TS_X87 1
-// powers of ten exactly representable as long doubles (5^27 < 2^64)
-static const long double pow10_ld[28] = {1e0L,  1e1L,  1e2L,  1e3L,  1e4L,  1e5L,  1e6L,
-                                         1e7L,  1e8L,  1e9L,  1e10L, 1e11L, 1e12L, 1e13L,
-                                         1e14L, 1e15L, 1e16L, 1e17L, 1e18L, 1e19L, 1e20L,
-                                         1e21L, 1e22L, 1e23L, 1e24L, 1e25L, 1e26L, 1e27L};
-#else
-#define TS_X87 0
-#endif
-
-// 1 when long double arithmetic really has a 64-bit significand at run time (emulators such as
-// valgrind compute x87 operations in double precision; the fast path then stays off)
-static int x87_usable(void) {
-#if TS_X87
-  volatile uint64_t w = ((uint64_t)1 << 63) + 1;
-  volatile long double y = (long double)w;
-  volatile long double z = y - 1.0L;
-  return (uint64_t)y == w && (uint64_t)z == w - 1;
-#else
-  return 0;
-#endif
-}
-
-// eight ASCII digits at a time (SWAR, little-endian), as in fast_float; the line buffer keeps 8
-// readable bytes after its data so the 8-byte loads stay inside it
-#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
-#define TS_SWAR 1
-static int eight_digits(const char* p) {
-  uint64_t x;
-  memcpy(&x, p, 8);
-  return ((x & 0xF0F0F0F0F0F0F0F0u) | (((x + 0x0606060606060606u) & 0xF0F0F0F0F0F0F0F0u) >> 4)) ==
-         0x3333333333333333u;
-}
-static uint64_t eight_value(const char* p) {
-  uint64_t x;
-  memcpy(&x, p, 8);
-  x -= 0x3030303030303030u;
-  x = x * 10 + (x >> 8);  // pairs
-  return (((x & 0x000000FF000000FFu) * (100 + (1000000ull << 32))) +
-          (((x >> 16) & 0x000000FF000000FFu) * (1 + (10000ull << 32)))) >>
-         32;
-}
-#else
-#define TS_SWAR 0
-#endif
-
-// accumulate the decimal digits at p into *w; returns the first byte after them
-static const char* digits_into(const char* p, uint64_t* w) {
-  uint64_t x = *w;
-#if TS_SWAR
-  while (eight_digits(p)) {
-    x = x * 100000000u + eight_value(p);
-    p += 8;
-  }
-#endif
-  while ((unsigned char)(*p - '0') < 10) x = x * 10 + (uint64_t)(*p++ - '0');
-  *w = x;
-  return p;
-}
-
-// fast decimal parse at s: [+-] digits [. digits] [(e|E) [+-] digits]. Returns 1 with the value
-// in *v and the first byte after the number in *end, or 0 when the text needs strtod() (no
-// digits, as in "inf" or "nan"; more than 19 significant digits; a large exponent).
-//
-// the value is correctly rounded, as strtod() gives it:
-// - a mantissa w <= 2^53 and |e| <= 22: w and 10^e are exact doubles, so w * 10^e (or w / 10^-e)
-//   is one correctly rounded operation (Clinger's fast path);
-// - w < 2^64 and |e| <= 27 (x87): w and 10^e are exact long doubles; the one operation rounds to
-//   64 bits, within half a long-double ulp of the true value, and the final rounding to double
-//   agrees with rounding the true value unless the 64-bit result lies exactly on a halfway point
-//   between doubles (its low 11 bits are 10000000000b), which goes to strtod()
-static int parse_fast(const char* s, const char** end, double* v, int x87) {
-  (void)x87;
-  const char* p = s;
-  int neg = 0;
-  if (*p == '+' || *p == '-') neg = *p++ == '-';
-
-  // mantissa w: the digits after the leading zeros (nsig of them; more than 19 would overflow
-  // w, which is harmless as such numbers go to strtod); exp10 counts the digits after the point
-  uint64_t w = 0;
-  int exp10 = 0;
-  const char* d0 = p;
-  while (*p == '0') p++;
-  const char* i0 = p;
-  p = digits_into(p, &w);
-  ptrdiff_t nsig = p - i0, ndig = p - d0;
-  if (*p == '.') {
-    const char* f0 = ++p;
-    if (nsig == 0)
-      while (*p == '0') p++;
-    const char* f1 = p;
-    p = digits_into(p, &w);
-    nsig += p - f1;
-    ndig += p - f0;
-    if (p - f0 > 100000) return 0;
-    exp10 = -(int)(p - f0);
-  }
-  if (ndig == 0 || nsig > 19) return 0;
-
-  // exponent (a bare 'e' is not part of the number)
-  if (*p == 'e' || *p == 'E') {
-    const char* q = p + 1;
-    int eneg = 0;
-    if (*q == '+' || *q == '-') eneg = *q++ == '-';
-    if (*q >= '0' && *q <= '9') {
-      int e = 0;
-      for (; *q >= '0' && *q <= '9'; q++)
-        if (e < 100000) e = e * 10 + (*q - '0');
-      exp10 += eneg ? -e : e;
-      p = q;
-    }
-  }
-
-  double x;
-  if (w == 0) {
-    x = 0.0;
-#if FLT_EVAL_METHOD == 0
-  } else if (w <= ((uint64_t)1 << 53) && exp10 >= -22 && exp10 <= 22) {
-    x = exp10 < 0 ? (double)w / pow10_exact[-exp10] : (double)w * pow10_exact[exp10];
-#endif
-#if TS_X87
-  } else if (x87 && exp10 >= -27 && exp10 <= 27) {
-    long double y = (long double)w;
-    y = exp10 < 0 ? y / pow10_ld[-exp10] : y * pow10_ld[exp10];
-    uint64_t bits;
-    memcpy(&bits, &y, sizeof bits);  // the 64-bit significand
-    if ((bits & 0x7FF) == 0x400) return 0;
-    x = (double)y;
-#endif
-  } else {
-    return 0;
-  }
-  *v = neg ? -x : x;
-  *end = p;
-  return 1;
-}
 
 // the shortest "%.*g" spelling of v that reads back as v (for messages)
 static void fmt_shortest(char out[32], double v) {
@@ -467,7 +317,7 @@ ts_status ts_traj_reader_open(ts_traj_reader** out, FILE* f, const char* fname, 
   ts_traj_reader* r = calloc(1, sizeof *r);
   size_t flen = strlen(fname);
   if (r) r->fname = malloc(flen + 1);
-  if (r && r->fname) r->buf = malloc(TS_BUF_INIT + TS_BUF_PAD);
+  if (r && r->fname) r->buf = malloc(TS_BUF_INIT);
   if (!r || !r->fname || !r->buf) {
     ts_traj_reader_close(r);
     set_err(err, err_sz, fname, 0, 0, "out of memory");
@@ -477,7 +327,6 @@ ts_status ts_traj_reader_open(ts_traj_reader** out, FILE* f, const char* fname, 
   r->f = f;
   r->ndof = m->n;
   r->cap = TS_BUF_INIT;
-  r->x87 = x87_usable();
 
   // the header: the first line that is neither blank nor a comment
   char* line = NULL;
@@ -539,10 +388,11 @@ static ts_status parse_row(ts_traj_reader* r, char* line, size_t len, size_t k, 
     char* s = p;
     while (is_blank(*s)) s++;
     long col = (long)(s - line) + 1;
-    const char* e = s;
     double v = 0.0;
-    if (!parse_fast(s, &e, &v, r->x87)) {
-      // strtod() on the field alone, NUL-terminated in place
+    const char* e = ts_parse_double(s, lend, &v);
+    if (!e) {
+      // what the number reader does not take ("+inf", "+nan"), strtod() may: on the field
+      // alone, NUL-terminated in place
       char* fend = field_end(s, lend);
       char save = *fend;
       *fend = '\0';

@@ -30,8 +30,11 @@ list(TRANSFORM TS_SOURCES PREPEND "${PROJECT_SOURCE_DIR}/" OUTPUT_VARIABLE ts_fu
 add_library(ts_fuzz_lib STATIC EXCLUDE_FROM_ALL ${ts_fuzz_sources})
 target_include_directories(ts_fuzz_lib PUBLIC "${PROJECT_SOURCE_DIR}/include"
                                        PRIVATE "${PROJECT_SOURCE_DIR}/src")
-target_compile_options(ts_fuzz_lib PRIVATE ${ts_fuzz_warnings} ${TS_FLAGS} ${TS_FUZZ_OPT}
-                                           -fsanitize=fuzzer-no-link ${TS_FUZZ_SAN})
+target_compile_options(ts_fuzz_lib PRIVATE
+  $<$<COMPILE_LANGUAGE:C>:${ts_fuzz_warnings}>
+  $<$<COMPILE_LANGUAGE:CXX>:-Wall -Wextra -Wpedantic -Werror -fno-exceptions -fno-rtti>
+  ${TS_FLAGS} ${TS_FUZZ_OPT} -fsanitize=fuzzer-no-link ${TS_FUZZ_SAN})
+set_target_properties(ts_fuzz_lib PROPERTIES CXX_STANDARD 11 CXX_EXTENSIONS OFF)
 target_link_libraries(ts_fuzz_lib PUBLIC PkgConfig::FYAML PkgConfig::PLPLOT PkgConfig::NLOPT
                                          PkgConfig::XML2 Threads::Threads m)
 

@@ -13,6 +13,8 @@
 #include "cli_util.h"
 
 #define CHUNK 1024
+#define NSLOT 8  // chunks parsed ahead: the three threads of `torque` share two cores, and a
+                 // deeper queue keeps each busy while another is descheduled
 
 int ts_cli_reader_abandoned = 0;
 
@@ -79,8 +81,8 @@ static int eval_chunk(run_state* S, size_t ns, const double* t, const double* q,
   return TS_EXIT_OK;
 }
 
-// A streamed trajectory is parsed on a reader thread, one chunk ahead of the evaluation: two
-// slots, filled by the reader and emptied by the main thread in turn.
+// A streamed trajectory is parsed on a reader thread, up to NSLOT chunks ahead of the evaluation:
+// a ring of slots, filled by the reader and emptied by the main thread in turn.
 typedef struct feed_slot {
   double *t, *q, *qd, *qdd;
   size_t got;
@@ -91,7 +93,7 @@ typedef struct feed_slot {
 
 typedef struct feed {
   ts_traj_reader* rd;
-  feed_slot slot[2];
+  feed_slot slot[NSLOT];
   int stop;  // the main thread wants no more
   int done;  // the reader has left its loop
   pthread_mutex_t mu;
@@ -100,7 +102,7 @@ typedef struct feed {
 
 static void* feed_main(void* arg) {
   feed* F = arg;
-  for (int b = 0;; b ^= 1) {
+  for (int b = 0;; b = (b + 1) % NSLOT) {
     feed_slot* S = &F->slot[b];
     pthread_mutex_lock(&F->mu);
     while (S->full && !F->stop) pthread_cond_wait(&F->cv, &F->mu);
@@ -136,7 +138,7 @@ static int stream(run_state* S, ts_traj_reader* rd, int* abandoned) {
   }
   F->rd = rd;
   int rc = TS_EXIT_OK;
-  for (int b = 0; b < 2; b++) {
+  for (int b = 0; b < NSLOT; b++) {
     feed_slot* sl = &F->slot[b];
     sl->t = malloc(CHUNK * sizeof *sl->t);
     sl->q = malloc(CHUNK * n * sizeof *sl->q);
@@ -159,7 +161,7 @@ static int stream(run_state* S, ts_traj_reader* rd, int* abandoned) {
   } else {
     ts_cli_error("out of memory");
   }
-  for (int b = 0; rc == TS_EXIT_OK; b ^= 1) {
+  for (int b = 0; rc == TS_EXIT_OK; b = (b + 1) % NSLOT) {
     feed_slot* sl = &F->slot[b];
     pthread_mutex_lock(&F->mu);
     while (!sl->full) pthread_cond_wait(&F->cv, &F->mu);
@@ -203,7 +205,7 @@ static int stream(run_state* S, ts_traj_reader* rd, int* abandoned) {
     pthread_cond_destroy(&F->cv);
     pthread_mutex_destroy(&F->mu);
   }
-  for (int b = 0; b < 2; b++) {
+  for (int b = 0; b < NSLOT; b++) {
     free(F->slot[b].t), free(F->slot[b].q), free(F->slot[b].qd), free(F->slot[b].qdd);
   }
   free(F);

@@ -27,6 +27,7 @@ static const char* usage =
 // Rows are gathered in blocks of numbers; a writer thread turns each full block into text while
 // the main thread reads and evaluates the next one (formatting costs about as much as the rest).
 #define BLOCK 1024  // rows per block
+#define NBLK 8      // blocks in the ring between the main thread and the writer
 
 typedef struct torque_job {
   const ts_model* m;
@@ -37,9 +38,9 @@ typedef struct torque_job {
   ts_out out;
   int ncols;       // numbers per row
   char* line;      // the writer's row buffer
-  double* blk[2];  // two blocks of BLOCK x ncols numbers
-  size_t fill[2];  // rows in each block; a block is the writer's while full[b]
-  int full[2];
+  double* blk[NBLK];  // a ring of blocks of BLOCK x ncols numbers
+  size_t fill[NBLK];  // rows in each block; a block is the writer's while full[b]
+  int full[NBLK];
   int cur;   // the block the main thread fills
   int stop;  // no more blocks
   pthread_mutex_t mu;
@@ -92,17 +93,17 @@ static void* writer_main(void* arg) {
     J->fill[b] = 0;
     pthread_cond_broadcast(&J->cv);
     pthread_mutex_unlock(&J->mu);
-    b ^= 1;
+    b = (b + 1) % NBLK;
   }
   return NULL;
 }
 
-// hand the current block to the writer and wait until the other one is free
+// hand the current block to the writer and wait until the next one is free
 static void pass_block(torque_job* J) {
   pthread_mutex_lock(&J->mu);
   J->full[J->cur] = 1;
   pthread_cond_broadcast(&J->cv);
-  J->cur ^= 1;
+  J->cur = (J->cur + 1) % NBLK;
   while (J->full[J->cur]) pthread_cond_wait(&J->cv, &J->mu);
   pthread_mutex_unlock(&J->mu);
 }
@@ -176,11 +177,14 @@ int ts_cmd_torque(int argc, char** argv) {
     for (int j = 0; j < m->n; j++) J.ncols += m->joints[j].act.has_gear_ratio;
   }
   J.line = malloc(32 * (size_t)J.ncols + 16);
-  J.blk[0] = malloc(BLOCK * (size_t)J.ncols * sizeof(double));
-  J.blk[1] = malloc(BLOCK * (size_t)J.ncols * sizeof(double));
+  int blk_ok = 1;
+  for (int b = 0; b < NBLK; b++) {
+    J.blk[b] = malloc(BLOCK * (size_t)J.ncols * sizeof(double));
+    blk_ok &= J.blk[b] != NULL;
+  }
   pthread_mutex_init(&J.mu, NULL);
   pthread_cond_init(&J.cv, NULL);
-  if (!J.line || !J.blk[0] || !J.blk[1]) {
+  if (!J.line || !blk_ok) {
     ts_cli_error("out of memory");
     rc = TS_EXIT_INTERNAL;
   } else {
@@ -197,7 +201,7 @@ int ts_cmd_torque(int argc, char** argv) {
   ts_out_abort(&J.out);
   pthread_cond_destroy(&J.cv);
   pthread_mutex_destroy(&J.mu);
-  free(J.blk[0]), free(J.blk[1]);
+  for (int b = 0; b < NBLK; b++) free(J.blk[b]);
   free(J.line);
   ts_model_destroy(m);
   return rc;

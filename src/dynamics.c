@@ -16,8 +16,8 @@
 #include "spatial.h"
 #include "torquesize/dynamics.h"
 
-// samples evaluated together by the batch routines: 4 for Newton-Euler (loops over lanes),
-// a vector register's doubles for Lagrange-Euler (vector types)
+// samples evaluated together by the batch routines: a vector register's doubles for
+// Lagrange-Euler (TS_VLANES), 4 for Newton-Euler (two vectors of 2 with SSE2, see rne_lanes)
 #define TS_LANES 4
 #if defined(__AVX__)
 #define TS_VLANES 4
@@ -25,7 +25,7 @@
 #define TS_VLANES 2
 #endif
 #if defined(__GNUC__) || defined(__clang__)
-#define TS_VEC 1  // the compiler's vector types (le_lanes)
+#define TS_VEC 1  // the compiler's vector types (rne_lanes, le_lanes)
 #else
 #define TS_VEC 0
 #endif
@@ -251,188 +251,16 @@ void ts_dyn_rne(const ts_model* m, ts_dyn_ws* w, double* tau, const double* q, c
 }
 
 //------------------------------------------------------------------------------------------------
-// Recursive Newton-Euler on TS_LANES samples at once
+// Batches: several samples at once
 //
-// The same operations as rne_core, in the same order, on each lane, so the results are bit for bit
-// those of rne_core (the build keeps floating-point contraction off); the loops over the lanes are
-// what the compiler vectorises.
-//------------------------------------------------------------------------------------------------
-
-#define LN TS_LANES
-#define FOR_L for (int l = 0; l < LN; l++)
-
-// ts_sincos of every lane: the branch-free path for all lanes when all are in its range
-static inline void lane_sincos(const double x[LN], double s[LN], double c[LN]) {
-  int fast = 1;
-  FOR_L fast &= fabs(x[l]) <= TS_SINCOS_FAST_MAX;
-  if (fast) {
-    FOR_L ts_sincos_fast(x[l], &s[l], &c[l]);
-  } else {
-    FOR_L ts_sincos(x[l], &s[l], &c[l]);
-  }
-}
-
-// res = a x b, lane by lane (res may alias a or b)
-static inline void l_cross(double res[3][LN], double a[3][LN], double b[3][LN]) {
-  FOR_L {
-    double x = a[1][l] * b[2][l] - a[2][l] * b[1][l];
-    double y = a[2][l] * b[0][l] - a[0][l] * b[2][l];
-    double z = a[0][l] * b[1][l] - a[1][l] * b[0][l];
-    res[0][l] = x, res[1][l] = y, res[2][l] = z;
-  }
-}
-
-// res = h x b for a constant h
-static inline void l_cross_c(double res[3][LN], const double h[3], double b[3][LN]) {
-  FOR_L {
-    double x = h[1] * b[2][l] - h[2] * b[1][l];
-    double y = h[2] * b[0][l] - h[0] * b[2][l];
-    double z = h[0] * b[1][l] - h[1] * b[0][l];
-    res[0][l] = x, res[1][l] = y, res[2][l] = z;
-  }
-}
-
-// res = E' v (res may alias v)
-static inline void l_tmulv(double res[3][LN], double E[9][LN], double v[3][LN]) {
-  FOR_L {
-    double x = E[0][l] * v[0][l] + E[3][l] * v[1][l] + E[6][l] * v[2][l];
-    double y = E[1][l] * v[0][l] + E[4][l] * v[1][l] + E[7][l] * v[2][l];
-    double z = E[2][l] * v[0][l] + E[5][l] * v[1][l] + E[8][l] * v[2][l];
-    res[0][l] = x, res[1][l] = y, res[2][l] = z;
-  }
-}
-
-// res = E v
-static inline void l_mulv(double res[3][LN], double E[9][LN], double v[3][LN]) {
-  FOR_L {
-    double x = E[0][l] * v[0][l] + E[1][l] * v[1][l] + E[2][l] * v[2][l];
-    double y = E[3][l] * v[0][l] + E[4][l] * v[1][l] + E[5][l] * v[2][l];
-    double z = E[6][l] * v[0][l] + E[7][l] * v[1][l] + E[8][l] * v[2][l];
-    res[0][l] = x, res[1][l] = y, res[2][l] = z;
-  }
-}
-
-// res = I v for a constant I
-static inline void l_mulv_c(double res[3][LN], const double I[9], double v[3][LN]) {
-  FOR_L {
-    double x = I[0] * v[0][l] + I[1] * v[1][l] + I[2] * v[2][l];
-    double y = I[3] * v[0][l] + I[4] * v[1][l] + I[5] * v[2][l];
-    double z = I[6] * v[0][l] + I[7] * v[1][l] + I[8] * v[2][l];
-    res[0][l] = x, res[1][l] = y, res[2][l] = z;
-  }
-}
-
-// (no const on the lane arrays: C before C2X cannot pass double (*)[LN] as const)
-
-// rne_core for samples l = 0 .. LN-1: inputs at q + l * n (qd, qdd may be NULL), outputs at
-// out + l * ostride
-static void rne_lanes(const ts_model* m, ts_dyn_ws* w, double* out, size_t ostride, const double* q,
-                      const double* qd, const double* qdd, const double* g) {
-  const int n = m->n;
-  double om[3][LN], v[3][LN], dom[3][LN], dv[3][LN];
-  for (int k = 0; k < 3; k++) {
-    FOR_L om[k][l] = v[k][l] = dom[k][l] = 0.0, dv[k][l] = g ? -g[k] : 0.0;
-  }
-  for (int i = 0; i < n; i++) {
-    const ts_joint* j = &m->joints[i];
-    const ts_joint_derived* d = &j->dv;
-    double(*E)[LN] = w->bE[i];
-    double(*r)[LN] = w->br[i];
-    double qi[LN], qdi[LN], qddi[LN];
-    FOR_L {
-      qi[l] = q[(size_t)l * n + i];
-      qdi[l] = qd ? qd[(size_t)l * n + i] : 0.0;
-      qddi[l] = qdd ? qdd[(size_t)l * n + i] : 0.0;
-    }
-    if (j->type == TS_JOINT_REVOLUTE) {
-      double c[LN], sn[LN];
-      lane_sincos(qi, sn, c);
-      for (int row = 0; row < 3; row++) {
-        double x = d->X_R[3 * row], y = d->X_R[3 * row + 1], zz = d->X_R[3 * row + 2];
-        FOR_L {
-          E[3 * row][l] = c[l] * x + sn[l] * y;
-          E[3 * row + 1][l] = -sn[l] * x + c[l] * y;
-          E[3 * row + 2][l] = zz;
-        }
-      }
-      for (int k = 0; k < 3; k++) FOR_L r[k][l] = d->X_p[k];
-    } else {
-      for (int k = 0; k < 9; k++) FOR_L E[k][l] = d->X_R[k];
-      for (int k = 0; k < 3; k++) FOR_L r[k][l] = d->X_p[k] + d->X_R[3 * k + 2] * qi[l];
-    }
-    double t[3][LN];
-    l_cross(t, om, r);
-    for (int k = 0; k < 3; k++) FOR_L t[k][l] += v[k][l];
-    l_tmulv(v, E, t);
-    l_tmulv(om, E, om);
-    l_cross(t, dom, r);
-    for (int k = 0; k < 3; k++) FOR_L t[k][l] += dv[k][l];
-    l_tmulv(dv, E, t);
-    l_tmulv(dom, E, dom);
-    if (j->type == TS_JOINT_REVOLUTE) {
-      FOR_L {
-        dom[0][l] += om[1][l] * qdi[l];
-        dom[1][l] -= om[0][l] * qdi[l];
-        dom[2][l] += qddi[l];
-        dv[0][l] += v[1][l] * qdi[l];
-        dv[1][l] -= v[0][l] * qdi[l];
-        om[2][l] += qdi[l];
-      }
-    } else {
-      FOR_L {
-        dv[0][l] += om[1][l] * qdi[l];
-        dv[1][l] -= om[0][l] * qdi[l];
-        dv[2][l] += qddi[l];
-        v[2][l] += qdi[l];
-      }
-    }
-    const double mass = d->mass, *h = d->h, *I = d->I_o;
-    double L[3][LN], P[3][LN], Fa[3][LN], Na[3][LN], a1[3][LN], a2[3][LN];
-    l_mulv_c(L, I, om);
-    l_cross_c(a1, h, v);
-    l_cross_c(a2, h, om);
-    for (int k = 0; k < 3; k++) FOR_L L[k][l] += a1[k][l], P[k][l] = mass * v[k][l] - a2[k][l];
-    l_mulv_c(Na, I, dom);
-    l_cross_c(a1, h, dv);
-    l_cross_c(a2, h, dom);
-    for (int k = 0; k < 3; k++) FOR_L Na[k][l] += a1[k][l], Fa[k][l] = mass * dv[k][l] - a2[k][l];
-    double(*fo)[LN] = w->bf[i];
-    l_cross(a1, om, L);
-    l_cross(a2, v, P);
-    for (int k = 0; k < 3; k++) FOR_L fo[k][l] = Na[k][l] + a1[k][l] + a2[k][l];
-    l_cross(a1, om, P);
-    for (int k = 0; k < 3; k++) FOR_L fo[3 + k][l] = Fa[k][l] + a1[k][l];
-  }
-  for (int i = n - 1; i >= 0; i--) {
-    double(*fo)[LN] = w->bf[i];
-    int axis = m->joints[i].type == TS_JOINT_REVOLUTE ? 2 : 5;
-    FOR_L out[(size_t)l * ostride + (size_t)i] = fo[axis][l];
-    if (i > 0) {
-      double fl[3][LN], nl[3][LN], rf[3][LN];
-      double(*E)[LN] = w->bE[i];
-      l_mulv(fl, E, (fo + 3));
-      l_mulv(nl, E, fo);
-      l_cross(rf, w->br[i], fl);
-      double(*fp)[LN] = w->bf[i - 1];
-      for (int k = 0; k < 3; k++) FOR_L fp[k][l] += nl[k][l] + rf[k][l], fp[3 + k][l] += fl[k][l];
-    }
-  }
-}
-
-#undef FOR_L
-#undef LN
-
-//------------------------------------------------------------------------------------------------
-// Lagrange-Euler on TS_VLANES samples at once
-//
-// le_lanes does the operations of le_kinematics and ts_dyn_le in the same order on every lane, so
-// its results are theirs bit for bit (the build keeps floating-point contraction off). It is
-// written with the compiler's vector type (GCC and Clang), as the loops over lanes of rne_lanes'
-// kind were mostly left scalar here by the vectoriser: a vd holds one number of every lane, and
-// its operators act lane by lane, each as the scalar operation would. TS_VLANES is the width of
-// the machine's vectors (2 doubles with SSE2, 4 with AVX): wider vectors, split into halves, run
-// out of registers (4 lanes on SSE2 took 1.3 times as long as the plain loops). Without vector
-// types the batch runs the one-sample routine.
+// rne_lanes and le_lanes do the operations of rne_core and of le_kinematics with ts_dyn_le, in the
+// same order, on every lane, so their results are those of the one-sample routines bit for bit
+// (the build keeps floating-point contraction off). They are written with the compiler's vector
+// type (GCC and Clang), as the vectoriser left most plain loops over lanes scalar: a vd holds one
+// number of every lane, and its operators act lane by lane, each as the scalar operation would.
+// A vd is as wide as the machine's vectors (TS_VLANES: 2 doubles with SSE2, 4 with AVX); wider
+// ones, split into halves by the compiler, run out of registers (4 on SSE2 took 1.3 times as long
+// for le, 2.5 times for rne). Without vector types the batch runs the one-sample routines.
 //------------------------------------------------------------------------------------------------
 
 #if TS_VEC
@@ -562,6 +390,133 @@ static inline void v_inertia_mul(vd res[6], const vd b[13], const vd v[6]) {
 static inline void v_dot6(vd* r, const vd a[6], const vd b[6]) {
   *r = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3] + a[4] * b[4] + a[5] * b[5];
 }
+
+// res = h x b for a constant h
+static inline void v_cross_c(vd res[3], const double h[3], const vd b[3]) {
+  vd x = h[1] * b[2] - h[2] * b[1];
+  vd y = h[2] * b[0] - h[0] * b[2];
+  vd z = h[0] * b[1] - h[1] * b[0];
+  res[0] = x, res[1] = y, res[2] = z;
+}
+
+// res = E' v (res may alias v)
+static inline void v_tmulv(vd res[3], const vd E[9], const vd v[3]) {
+  vd x = E[0] * v[0] + E[3] * v[1] + E[6] * v[2];
+  vd y = E[1] * v[0] + E[4] * v[1] + E[7] * v[2];
+  vd z = E[2] * v[0] + E[5] * v[1] + E[8] * v[2];
+  res[0] = x, res[1] = y, res[2] = z;
+}
+
+// res = I v for a constant I
+static inline void v_mulv_c(vd res[3], const double I[9], const vd v[3]) {
+  vd x = I[0] * v[0] + I[1] * v[1] + I[2] * v[2];
+  vd y = I[3] * v[0] + I[4] * v[1] + I[5] * v[2];
+  vd z = I[6] * v[0] + I[7] * v[1] + I[8] * v[2];
+  res[0] = x, res[1] = y, res[2] = z;
+}
+
+// rne_core for samples l = 0 .. TS_LANES-1: inputs at q + l * n (qd, qdd may be NULL), outputs
+// at out + l * ostride. The samples are NG groups of LN lanes, taken link by link in turn: the
+// recursion is a chain of dependent operations, and with two vectors of 2 (SSE2) the processor
+// overlaps two chains.
+#define NG (TS_LANES / LN)
+static void rne_lanes(const ts_model* m, ts_dyn_ws* w, double* out, size_t ostride, const double* q,
+                      const double* qd, const double* qdd, const double* g) {
+  const int n = m->n;
+  const size_t un = (size_t)n;
+  vd(*bE)[NG][9] = (vd(*)[NG][9])w->bE, (*br)[NG][3] = (vd(*)[NG][3])w->br;
+  vd(*bf)[NG][6] = (vd(*)[NG][6])w->bf;
+  const vd zero = {0};
+  vd om[NG][3], v[NG][3], dom[NG][3], dv[NG][3];
+  for (int G = 0; G < NG; G++) {
+    for (int k = 0; k < 3; k++) {
+      om[G][k] = v[G][k] = dom[G][k] = zero, dv[G][k] = zero + (g ? -g[k] : 0.0);
+    }
+  }
+  for (int i = 0; i < n; i++) {
+    const ts_joint* j = &m->joints[i];
+    const ts_joint_derived* d = &j->dv;
+    const double mass = d->mass, *h = d->h, *I = d->I_o;
+    for (int G = 0; G < NG; G++) {
+      vd* E = bE[i][G];
+      vd* r = br[i][G];
+      size_t o = (size_t)G * LN * un + (size_t)i;  // sample G * LN, joint i
+      vd qi, qdi = zero, qddi = zero;
+      v_gather(&qi, q + o, un);
+      if (qd) v_gather(&qdi, qd + o, un);
+      if (qdd) v_gather(&qddi, qdd + o, un);
+      if (j->type == TS_JOINT_REVOLUTE) {
+        vd c, sn;
+        v_sincos(&qi, &sn, &c);
+        for (int row = 0; row < 3; row++) {
+          double x = d->X_R[3 * row], y = d->X_R[3 * row + 1], zz = d->X_R[3 * row + 2];
+          E[3 * row] = c * x + sn * y;
+          E[3 * row + 1] = -sn * x + c * y;
+          E[3 * row + 2] = zero + zz;
+        }
+        for (int k = 0; k < 3; k++) r[k] = zero + d->X_p[k];
+      } else {
+        for (int k = 0; k < 9; k++) E[k] = zero + d->X_R[k];
+        for (int k = 0; k < 3; k++) r[k] = d->X_p[k] + d->X_R[3 * k + 2] * qi;
+      }
+      // motion of the parent seen at this frame's origin, in this frame; then the joint's
+      vd t[3], *om_ = om[G], *v_ = v[G], *dom_ = dom[G], *dv_ = dv[G];
+      v_cross(t, om_, r);
+      for (int k = 0; k < 3; k++) t[k] += v_[k];
+      v_tmulv(v_, E, t);
+      v_tmulv(om_, E, om_);
+      v_cross(t, dom_, r);
+      for (int k = 0; k < 3; k++) t[k] += dv_[k];
+      v_tmulv(dv_, E, t);
+      v_tmulv(dom_, E, dom_);
+      if (j->type == TS_JOINT_REVOLUTE) {
+        dom_[0] += om_[1] * qdi;
+        dom_[1] -= om_[0] * qdi;
+        dom_[2] += qddi;
+        dv_[0] += v_[1] * qdi;
+        dv_[1] -= v_[0] * qdi;
+        om_[2] += qdi;
+      } else {
+        dv_[0] += om_[1] * qdi;
+        dv_[1] -= om_[0] * qdi;
+        dv_[2] += qddi;
+        v_[2] += qdi;
+      }
+      // f = I a + v x* (I v)
+      vd L[3], P[3], Fa[3], Na[3], a1[3], a2[3];
+      v_mulv_c(L, I, om_);
+      v_cross_c(a1, h, v_);
+      v_cross_c(a2, h, om_);
+      for (int k = 0; k < 3; k++) L[k] += a1[k], P[k] = mass * v_[k] - a2[k];
+      v_mulv_c(Na, I, dom_);
+      v_cross_c(a1, h, dv_);
+      v_cross_c(a2, h, dom_);
+      for (int k = 0; k < 3; k++) Na[k] += a1[k], Fa[k] = mass * dv_[k] - a2[k];
+      vd* fo = bf[i][G];
+      v_cross(a1, om_, L);
+      v_cross(a2, v_, P);
+      for (int k = 0; k < 3; k++) fo[k] = Na[k] + a1[k] + a2[k];
+      v_cross(a1, om_, P);
+      for (int k = 0; k < 3; k++) fo[3 + k] = Fa[k] + a1[k];
+    }
+  }
+  for (int i = n - 1; i >= 0; i--) {
+    int axis = m->joints[i].type == TS_JOINT_REVOLUTE ? 2 : 5;
+    for (int G = 0; G < NG; G++) {
+      vd* fo = bf[i][G];
+      v_scatter(out + (size_t)G * LN * ostride + (size_t)i, ostride, &fo[axis]);
+      if (i > 0) {
+        vd fl[3], nl[3], rf[3];
+        v_mulv(fl, bE[i][G], fo + 3);
+        v_mulv(nl, bE[i][G], fo);
+        v_cross(rf, br[i][G], fl);
+        vd* fp = bf[i - 1][G];
+        for (int k = 0; k < 3; k++) fp[k] += nl[k] + rf[k], fp[3 + k] += fl[k];
+      }
+    }
+  }
+}
+#undef NG
 
 // ts_dyn_le for samples l = 0 .. LN-1 (inputs at q + l * n); Mqdd, Cqd and G of lane l go to
 // out + l * ostride + {0, n, 2 n}. One pass out along the chain (pose, axis S_i, body inertia,
@@ -977,6 +932,7 @@ void ts_dyn_inverse_batch(const ts_model* m, ts_dyn_ws* w, ts_method method, siz
                           double* terms, const double* q, const double* qd, const double* qdd) {
   const size_t n = (size_t)m->n, tn = TS_TERM_COUNT * n;
   size_t k = 0;
+#if TS_VEC
   if (method == TS_METHOD_RNE) {
     for (; k + TS_LANES <= ns; k += TS_LANES) {
       const double *qk = q + k * n, *qdk = qd + k * n, *qddk = qdd + k * n;
@@ -994,7 +950,6 @@ void ts_dyn_inverse_batch(const ts_model* m, ts_dyn_ws* w, ts_method method, siz
       }
     }
   }
-#if TS_VEC
   if (method == TS_METHOD_LE) {
     for (; k + TS_VLANES <= ns; k += TS_VLANES) {
       const double *qk = q + k * n, *qdk = qd + k * n, *qddk = qdd + k * n;

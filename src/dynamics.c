@@ -984,7 +984,11 @@ ts_status ts_dyn_traj(const ts_model* m, ts_dyn_ws* w, ts_method method, double*
   return TS_OK;
 }
 
-// one thread's share of ts_dyn_traj_parallel
+//------------------------------------------------------------------------------------------------
+// Threads
+//------------------------------------------------------------------------------------------------
+
+// one share of a trajectory: samples [k0, k0 + nk)
 typedef struct traj_part {
   const ts_model* m;
   ts_dyn_ws* w;
@@ -994,59 +998,146 @@ typedef struct traj_part {
   const ts_traj* tr;
 } traj_part;
 
-static void* traj_part_main(void* arg) {
-  traj_part* P = arg;
+static void run_part(const traj_part* P) {
   size_t n = (size_t)P->m->n, k0 = P->k0;
   ts_dyn_inverse_batch(P->m, P->w, P->method, P->nk, P->tau + k0 * n,
                        P->terms ? P->terms + k0 * TS_TERM_COUNT * n : NULL, P->tr->q + k0 * n,
                        P->tr->qd + k0 * n, P->tr->qdd + k0 * n);
+}
+
+// a worker's pool and its share number
+typedef struct pool_arg {
+  struct ts_dyn_pool* p;
+  int k;
+} pool_arg;
+
+// Workers 1 .. nthreads-1 wait for a job (a new gen); share 0 of every job runs on the caller.
+struct ts_dyn_pool {
+  int n;         // joints of the models it evaluates
+  int nthreads;  // the caller and the workers that started
+  ts_dyn_ws** w;
+  traj_part* parts;
+  size_t np;          // shares of the current job
+  unsigned long gen;  // jobs handed out
+  int pending;        // workers that have not finished the current job
+  int quit;
+  pthread_t* th;
+  pool_arg* args;
+  pthread_mutex_t mu;
+  pthread_cond_t cv_job, cv_done;
+};
+
+static void* pool_worker(void* arg) {
+  ts_dyn_pool* p = ((pool_arg*)arg)->p;
+  int k = ((pool_arg*)arg)->k;
+  unsigned long seen = 0;
+  pthread_mutex_lock(&p->mu);
+  for (;;) {
+    while (p->gen == seen && !p->quit) pthread_cond_wait(&p->cv_job, &p->mu);
+    if (p->quit) break;
+    seen = p->gen;
+    int mine = (size_t)k < p->np;
+    pthread_mutex_unlock(&p->mu);
+    if (mine) run_part(&p->parts[k]);
+    pthread_mutex_lock(&p->mu);
+    if (--p->pending == 0) pthread_cond_signal(&p->cv_done);
+  }
+  pthread_mutex_unlock(&p->mu);
   return NULL;
+}
+
+ts_dyn_pool* ts_dyn_pool_create(const ts_model* m, int nthreads) {
+  if (!m || m->n < 1 || m->n > TS_MAX_DOF || nthreads < 0) return NULL;
+  if (nthreads == 0) {
+    long nc = sysconf(_SC_NPROCESSORS_ONLN);
+    nthreads = nc > 0 ? (int)(nc < 256 ? nc : 256) : 1;
+  }
+  if (nthreads > 256) nthreads = 256;
+  ts_dyn_pool* p = calloc(1, sizeof *p);
+  if (!p) return NULL;
+  p->n = m->n;
+  p->w = calloc((size_t)nthreads, sizeof *p->w);
+  p->parts = calloc((size_t)nthreads, sizeof *p->parts);
+  p->th = calloc((size_t)nthreads, sizeof *p->th);
+  pool_arg* args = p->args = calloc((size_t)nthreads, sizeof *args);
+  int ok = p->w && p->parts && p->th && args;
+  for (int k = 0; ok && k < nthreads; k++) ok = (p->w[k] = ts_dyn_ws_create(m)) != NULL;
+  if (!ok || pthread_mutex_init(&p->mu, NULL) != 0) {
+    if (p->w)
+      for (int k = 0; k < nthreads; k++) ts_dyn_ws_destroy(p->w[k]);
+    free(p->w), free(p->parts), free(p->th), free(args), free(p);
+    return NULL;
+  }
+  pthread_cond_init(&p->cv_job, NULL);
+  pthread_cond_init(&p->cv_done, NULL);
+  // workers that cannot start leave fewer threads, not an error
+  int started = 1;
+  for (int k = 1; k < nthreads; k++, started++) {
+    args[k].p = p, args[k].k = k;
+    if (pthread_create(&p->th[k], NULL, pool_worker, &args[k]) != 0) break;
+  }
+  for (int k = started; k < nthreads; k++) ts_dyn_ws_destroy(p->w[k]), p->w[k] = NULL;
+  p->nthreads = started;
+  return p;
+}
+
+int ts_dyn_pool_threads(const ts_dyn_pool* p) { return p ? p->nthreads : 0; }
+
+ts_status ts_dyn_pool_traj(ts_dyn_pool* p, const ts_model* m, ts_method method, double* tau,
+                           double* terms, const ts_traj* tr) {
+  if (!p || !m || !tr || m->n != p->n || tr->ndof != m->n || method < 0 ||
+      method >= TS_METHOD_COUNT)
+    return TS_ERR_USAGE;
+  // contiguous blocks of whole lane groups, at least 256 samples each
+  size_t per = (tr->ns + (size_t)p->nthreads - 1) / (size_t)p->nthreads;
+  per = (per + TS_LANES - 1) / TS_LANES * TS_LANES;
+  if (per < 256) per = 256;
+  size_t np = (tr->ns + per - 1) / per;
+  if (np < 1) np = 1;
+  for (size_t k = 0; k < np; k++) {
+    traj_part* P = &p->parts[k];
+    P->m = m, P->w = p->w[k], P->method = method, P->tau = tau, P->terms = terms, P->tr = tr;
+    P->k0 = k * per;
+    P->nk = tr->ns > P->k0 ? (tr->ns - P->k0 < per ? tr->ns - P->k0 : per) : 0;
+  }
+  if (p->nthreads > 1) {
+    pthread_mutex_lock(&p->mu);
+    p->np = np;
+    p->pending = p->nthreads - 1;
+    p->gen++;
+    pthread_cond_broadcast(&p->cv_job);
+    pthread_mutex_unlock(&p->mu);
+  }
+  run_part(&p->parts[0]);
+  if (p->nthreads > 1) {
+    pthread_mutex_lock(&p->mu);
+    while (p->pending > 0) pthread_cond_wait(&p->cv_done, &p->mu);
+    pthread_mutex_unlock(&p->mu);
+  }
+  return TS_OK;
+}
+
+void ts_dyn_pool_destroy(ts_dyn_pool* p) {
+  if (!p) return;
+  pthread_mutex_lock(&p->mu);
+  p->quit = 1;
+  pthread_cond_broadcast(&p->cv_job);
+  pthread_mutex_unlock(&p->mu);
+  for (int k = 1; k < p->nthreads; k++) pthread_join(p->th[k], NULL);
+  for (int k = 0; k < p->nthreads; k++) ts_dyn_ws_destroy(p->w[k]);
+  pthread_cond_destroy(&p->cv_job);
+  pthread_cond_destroy(&p->cv_done);
+  pthread_mutex_destroy(&p->mu);
+  free(p->w), free(p->parts), free(p->th), free(p->args), free(p);
 }
 
 ts_status ts_dyn_traj_parallel(const ts_model* m, ts_method method, double* tau, double* terms,
                                const ts_traj* tr, int nthreads) {
   if (!m || !tr || tr->ndof != m->n || method < 0 || method >= TS_METHOD_COUNT || nthreads < 0)
     return TS_ERR_USAGE;
-  if (nthreads == 0) {
-    long nc = sysconf(_SC_NPROCESSORS_ONLN);
-    nthreads = nc > 0 ? (int)(nc < 256 ? nc : 256) : 1;
-  }
-  // blocks of whole lane groups, at least 256 samples each
-  size_t per = (tr->ns + (size_t)nthreads - 1) / (size_t)nthreads;
-  per = (per + TS_LANES - 1) / TS_LANES * TS_LANES;
-  if (per < 256) per = 256;
-  size_t np = (tr->ns + per - 1) / per;
-  if (np < 1) np = 1;
-  traj_part* parts = calloc(np, sizeof *parts);
-  pthread_t* th = calloc(np, sizeof *th);
-  ts_status st = parts && th ? TS_OK : TS_ERR_NOMEM;
-  size_t made = 0;
-  for (size_t p = 0; p < np && st == TS_OK; p++, made++) {
-    traj_part* P = &parts[p];
-    P->m = m, P->method = method, P->tau = tau, P->terms = terms, P->tr = tr;
-    P->k0 = p * per;
-    P->nk = tr->ns - P->k0 < per ? tr->ns - P->k0 : per;
-    P->w = ts_dyn_ws_create(m);
-    if (!P->w) st = TS_ERR_NOMEM;
-  }
-  // parts 1.. on their own threads, part 0 here; a thread that cannot start runs here too
-  int* on_thread = st == TS_OK ? calloc(np, sizeof *on_thread) : NULL;
-  if (st == TS_OK && !on_thread) st = TS_ERR_NOMEM;
-  for (size_t p = 1; p < np && st == TS_OK; p++) {
-    on_thread[p] = pthread_create(&th[p], NULL, traj_part_main, &parts[p]) == 0;
-  }
-  if (st == TS_OK) {
-    traj_part_main(&parts[0]);
-    for (size_t p = 1; p < np; p++) {
-      if (on_thread[p])
-        pthread_join(th[p], NULL);
-      else
-        traj_part_main(&parts[p]);
-    }
-  }
-  for (size_t p = 0; p < made && parts; p++) ts_dyn_ws_destroy(parts[p].w);
-  free(on_thread);
-  free(th);
-  free(parts);
+  ts_dyn_pool* p = ts_dyn_pool_create(m, nthreads);
+  if (!p) return TS_ERR_NOMEM;
+  ts_status st = ts_dyn_pool_traj(p, m, method, tau, terms, tr);
+  ts_dyn_pool_destroy(p);
   return st;
 }

@@ -918,6 +918,56 @@ static void parallel_equals_serial(void** state) {
   ts_model_destroy(m);
 }
 
+// one pool for many jobs: trajectories of every size, both methods, with and without the terms,
+// and another model of the same joint count, each bit for bit ts_dyn_traj; a model of another
+// joint count is refused
+static void pool_jobs_equal_serial(void** state) {
+  (void)state;
+  ts_model* m = random_chain(6, 1);
+  ts_model* m2 = random_chain(6, 1);
+  ts_model* m5 = random_chain(5, 1);
+  ts_dyn_ws* w = ts_dyn_ws_create(m);
+  enum { NS = 3001 };
+  ts_traj* tr = ts_traj_create(6, NS);
+  for (size_t k = 0; k < NS; k++) {
+    tr->t[k] = (double)k;
+    random_state(6, tr->q + 6 * k, tr->qd + 6 * k, tr->qdd + 6 * k);
+  }
+  size_t nt = NS * 6 * TS_TERM_COUNT;
+  double *a = calloc(nt, sizeof *a), *b = calloc(nt, sizeof *b);
+  double *ta = calloc(nt, sizeof *ta), *tb = calloc(nt, sizeof *tb);
+  assert_true(a && b && ta && tb);
+  for (int th = 0; th <= 4; th++) {
+    ts_dyn_pool* p = ts_dyn_pool_create(m, th);
+    assert_non_null(p);
+    assert_true(ts_dyn_pool_threads(p) >= 1);
+    if (th > 0) assert_true(ts_dyn_pool_threads(p) <= th);
+    static const size_t sizes[] = {0, 1, 7, 256, 257, 1024, 3001, 5};
+    for (int job = 0; job < 24; job++) {
+      size_t ns = sizes[job % 8];
+      ts_method meth = (ts_method)(job % TS_METHOD_COUNT);
+      const ts_model* mm = job % 3 == 2 ? m2 : m;
+      double* terms = job % 4 < 2 ? tb : NULL;
+      tr->ns = ns;
+      assert_int_equal(ts_dyn_traj(mm, w, meth, a, terms ? ta : NULL, tr), TS_OK);
+      memset(b, 0, nt * sizeof *b), memset(tb, 0, nt * sizeof *tb);
+      assert_int_equal(ts_dyn_pool_traj(p, mm, meth, b, terms, tr), TS_OK);
+      if (ns) assert_memory_equal(a, b, ns * 6 * sizeof *a);
+      if (ns && terms) assert_memory_equal(ta, tb, ns * 6 * TS_TERM_COUNT * sizeof *ta);
+    }
+    tr->ns = NS;
+    assert_int_equal(ts_dyn_pool_traj(p, m5, TS_METHOD_RNE, b, NULL, tr), TS_ERR_USAGE);
+    assert_int_equal(ts_dyn_pool_traj(NULL, m, TS_METHOD_RNE, b, NULL, tr), TS_ERR_USAGE);
+    ts_dyn_pool_destroy(p);
+  }
+  ts_dyn_pool_destroy(NULL);
+  assert_null(ts_dyn_pool_create(m, -1));
+  free(a), free(b), free(ta), free(tb);
+  ts_traj_destroy(tr);
+  ts_dyn_ws_destroy(w);
+  ts_model_destroy(m), ts_model_destroy(m2), ts_model_destroy(m5);
+}
+
 // the dynamics' own sincos against the C library: within 2 ulp (or 1e-19 absolute near the
 // zeros, from the 3-part reduction), exactly the library's beyond 1e5 rad and for inf and nan
 static void sincos_matches_libm(void** state) {
@@ -971,6 +1021,7 @@ static const struct CMUnitTest tests[] = {
     cmocka_unit_test(whole_trajectory_matches_samples),
     cmocka_unit_test(batch_equals_scalar_bit_for_bit),
     cmocka_unit_test(parallel_equals_serial),
+    cmocka_unit_test(pool_jobs_equal_serial),
     cmocka_unit_test(sincos_matches_libm),
 };
 

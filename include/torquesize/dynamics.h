@@ -86,8 +86,7 @@ TS_API void ts_dyn_mass_matrix(const ts_model* m, ts_dyn_ws* w, double* M, const
 TS_API void ts_dyn_mass_diag(const ts_model* m, ts_dyn_ws* w, double* M_diag, const double* q);
 
 // Partial derivatives dM/dq_k (n x n x n): dM[k * n * n + i * n + j] = d M_ij / d q_k.
-TS_API void ts_dyn_mass_matrix_deriv(const ts_model* m, ts_dyn_ws* w, double* dM,
-                                     const double* q);
+TS_API void ts_dyn_mass_matrix_deriv(const ts_model* m, ts_dyn_ws* w, double* dM, const double* q);
 
 // Coriolis matrix from the Christoffel symbols (n x n):
 //   C_ij = sum_k 1/2 (dM_ij/dq_k + dM_ik/dq_j - dM_jk/dq_i) qd_k,
@@ -138,10 +137,27 @@ TS_API ts_status ts_dyn_traj(const ts_model* m, ts_dyn_ws* w, ts_method method, 
                              double* terms, const ts_traj* tr);
 
 // ts_dyn_traj on up to nthreads threads (0: one per online core), each a contiguous block of at
-// least 256 samples with its own workspace (allocated here, once per call); bit for bit the
-// results of ts_dyn_traj.
+// least 256 samples with its own workspace; bit for bit the results of ts_dyn_traj. The threads
+// and workspaces are made and ended in the call (a ts_dyn_pool keeps them for the next one).
 TS_API ts_status ts_dyn_traj_parallel(const ts_model* m, ts_method method, double* tau,
                                       double* terms, const ts_traj* tr, int nthreads);
+
+// Threads kept for many ts_dyn_traj_parallel calls (an optimiser's, a sweep's): nthreads - 1
+// workers waiting for work (0: one thread per online core) and a workspace for each, for models
+// of m->n joints. NULL when out of memory; fewer threads when some cannot start.
+typedef struct ts_dyn_pool ts_dyn_pool;
+TS_API ts_dyn_pool* ts_dyn_pool_create(const ts_model* m, int nthreads);
+
+// the threads a pool runs on, the caller's included
+TS_API int ts_dyn_pool_threads(const ts_dyn_pool* p);
+
+// ts_dyn_traj_parallel on the pool's threads (m must have the pool's joint count; a pool serves
+// one caller at a time). Bit for bit the results of ts_dyn_traj.
+TS_API ts_status ts_dyn_pool_traj(ts_dyn_pool* p, const ts_model* m, ts_method method, double* tau,
+                                  double* terms, const ts_traj* tr);
+
+// ends the workers and frees the pool (NULL is fine)
+TS_API void ts_dyn_pool_destroy(ts_dyn_pool* p);
 
 #ifdef __cplusplus
 }

@@ -41,21 +41,42 @@ static void route_rne(const mjModel* mm, mjData* d, double* tau, const double* q
   mj_rne(mm, d, 1, tau);
 }
 
-int ts_mj_bench_run(const char* xml, const ts_model* rigid, const ts_traj* tr, int repeat,
-                    ts_mj_bench* out, char* err, size_t err_sz) {
+struct ts_mj {
+  mjModel* mm;
+  mjData* d;
+  const ts_traj* tr;
+  double sink;  // keeps the results alive
+};
+
+void ts_mj_close(ts_mj* h) {
+  if (!h) return;
+  if (h->d) mj_deleteData(h->d);
+  if (h->mm) mj_deleteModel(h->mm);
+  free(h);
+}
+
+int ts_mj_open(ts_mj** out, const char* xml, const ts_model* rigid, const ts_traj* tr,
+               ts_mj_info* info, char* err, size_t err_sz) {
+  *out = NULL;
   char merr[1000] = "";
-  mjModel* mm = mj_loadXML(xml, NULL, merr, sizeof merr);
-  if (!mm) {
-    snprintf(err, err_sz, "%s: error: MuJoCo cannot load it: %s", xml, merr);
-    return -1;
-  }
-  int rc = -1, n = rigid->n;
-  mjData* d = mj_makeData(mm);
+  ts_mj* h = calloc(1, sizeof *h);
   ts_dyn_ws* w = ts_dyn_ws_create(rigid);
-  double* runs = malloc((size_t)repeat * sizeof *runs);
-  if (!d || !w || !runs) {
+  if (!h || !w) {
     snprintf(err, err_sz, "%s: error: out of memory", xml);
-    goto done;
+    goto fail;
+  }
+  h->tr = tr;
+  h->mm = mj_loadXML(xml, NULL, merr, sizeof merr);
+  if (!h->mm) {
+    snprintf(err, err_sz, "%s: error: MuJoCo cannot load it: %s", xml, merr);
+    goto fail;
+  }
+  const mjModel* mm = h->mm;
+  int n = rigid->n;
+  h->d = mj_makeData(mm);
+  if (!h->d) {
+    snprintf(err, err_sz, "%s: error: out of memory", xml);
+    goto fail;
   }
   int hinges_and_slides = mm->njnt == n && mm->nq == n && mm->nv == n;
   for (int j = 0; j < mm->njnt && hinges_and_slides; j++) {
@@ -66,64 +87,70 @@ int ts_mj_bench_run(const char* xml, const ts_model* rigid, const ts_traj* tr, i
              "%s: error: MuJoCo sees %d joints (%d position and %d velocity coordinates); the "
              "model has %d hinge or slide joints",
              xml, mm->njnt, mm->nq, mm->nv, n);
-    goto done;
+    goto fail;
   }
-  snprintf(out->version, sizeof out->version, "%s", mj_versionString());
+  snprintf(info->version, sizeof info->version, "%s", mj_versionString());
   // agreement on the first samples, both routes
-  out->max_rel = 0;
-  out->checked = tr->ns < 64 ? tr->ns : 64;
-  for (size_t k = 0; k < out->checked; k++) {
+  info->max_rel = 0;
+  info->checked = tr->ns < 64 ? tr->ns : 64;
+  for (size_t k = 0; k < info->checked; k++) {
     double a[TS_MAX_DOF], b[TS_MAX_DOF], c[TS_MAX_DOF], num = 0, den = 0;
     const double *q = tr->q + k * n, *qd = tr->qd + k * n, *qdd = tr->qdd + k * n;
     ts_dyn_rne(rigid, w, a, q, qd, qdd);
-    route_inverse(mm, d, b, q, qd, qdd);
-    route_rne(mm, d, c, q, qd, qdd);
+    route_inverse(mm, h->d, b, q, qd, qdd);
+    route_rne(mm, h->d, c, q, qd, qdd);
     for (int i = 0; i < n; i++) {
       num = fmax(num, fmax(fabs(b[i] - a[i]), fabs(c[i] - a[i])));
       den = fmax(den, fabs(a[i]));
     }
-    out->max_rel = fmax(out->max_rel, den > 0 ? num / den : num);
+    info->max_rel = fmax(info->max_rel, den > 0 ? num / den : num);
   }
-  for (int route = 0; route < 2; route++) {
-    double sink = 0, tau[TS_MAX_DOF];
-    for (int r = 0; r < repeat; r++) {
-      double t0 = ts_cli_now();
-      for (size_t k = 0; k < tr->ns; k++) {
-        const double *q = tr->q + k * n, *qd = tr->qd + k * n, *qdd = tr->qdd + k * n;
-        if (route == 0)
-          route_inverse(mm, d, tau, q, qd, qdd);
-        else
-          route_rne(mm, d, tau, q, qd, qdd);
-        sink += tau[k % (size_t)n];
-      }
-      runs[r] = ts_cli_now() - t0;
-    }
-    qsort(runs, (size_t)repeat, sizeof *runs, ts_cli_cmp_double);
-    double ns = 1e9 * runs[repeat / 2] / (double)tr->ns;
-    if (route == 0)
-      out->ns_inverse = ns;
-    else
-      out->ns_route = ns;
-    if (sink == 1234.5) fputc(' ', stderr);  // keep the results alive
-  }
-  rc = 0;
-done:
-  free(runs);
   ts_dyn_ws_destroy(w);
-  if (d) mj_deleteData(d);
-  mj_deleteModel(mm);
-  return rc;
+  *out = h;
+  return 0;
+fail:
+  ts_dyn_ws_destroy(w);
+  ts_mj_close(h);
+  return -1;
+}
+
+double ts_mj_run(ts_mj* h, ts_mj_route route) {
+  const ts_traj* tr = h->tr;
+  size_t n = (size_t)h->mm->nv;
+  double tau[TS_MAX_DOF];
+  double t0 = ts_cli_now();
+  for (size_t k = 0; k < tr->ns; k++) {
+    const double *q = tr->q + k * n, *qd = tr->qd + k * n, *qdd = tr->qdd + k * n;
+    if (route == TS_MJ_INVERSE)
+      route_inverse(h->mm, h->d, tau, q, qd, qdd);
+    else
+      route_rne(h->mm, h->d, tau, q, qd, qdd);
+    h->sink += tau[k % n];
+  }
+  return ts_cli_now() - t0;
 }
 
 #else
 
+struct ts_mj {
+  int unused;
+};
+
 int ts_mj_available(void) { return 0; }
 
-int ts_mj_bench_run(const char* xml, const ts_model* rigid, const ts_traj* tr, int repeat,
-                    ts_mj_bench* out, char* err, size_t err_sz) {
-  (void)rigid, (void)tr, (void)repeat, (void)out;
+int ts_mj_open(ts_mj** out, const char* xml, const ts_model* rigid, const ts_traj* tr,
+               ts_mj_info* info, char* err, size_t err_sz) {
+  (void)rigid, (void)tr, (void)info;
+  *out = NULL;
   snprintf(err, err_sz, "%s: error: this build has no MuJoCo (Debian: libmujoco-dev)", xml);
   return -1;
 }
+
+double ts_mj_run(ts_mj* h, ts_mj_route route) {
+  (void)h, (void)route;
+  return 0.0;
+}
+
+void ts_mj_close(ts_mj* h) { (void)h; }
 
 #endif

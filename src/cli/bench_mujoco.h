@@ -7,21 +7,31 @@
 
 #include "torquesize/torquesize.h"
 
-typedef struct ts_mj_bench {
+typedef struct ts_mj ts_mj;  // a loaded MJCF and a trajectory to time it on
+
+typedef struct ts_mj_info {
   char version[32];  // MuJoCo's version string
   double max_rel;  // largest |tau_mujoco - tau_ours| / largest |tau_ours| over the checked samples
   size_t checked;  // samples checked
-  double ns_inverse;  // mj_inverse per sample (median)
-  double ns_route;    // mj_kinematics, mj_comPos, mj_comVel, mj_rne per sample (median)
-} ts_mj_bench;
+} ts_mj_info;
+
+typedef enum ts_mj_route {
+  TS_MJ_INVERSE,  // mj_inverse
+  TS_MJ_RNE,      // mj_kinematics, mj_comPos, mj_comVel, mj_rne: the fastest route to the torques
+} ts_mj_route;
 
 // 1 when built with MuJoCo
 int ts_mj_available(void);
 
-// Load the MJCF xml, check that MuJoCo's torques equal ts_dyn_rne of rigid (a model without
-// rotor, friction or springs) on the first samples of tr, then time both MuJoCo routes over tr
-// (median of repeat runs). 0 on success; -1 with a message in err.
-int ts_mj_bench_run(const char* xml, const ts_model* rigid, const ts_traj* tr, int repeat,
-                    ts_mj_bench* out, char* err, size_t err_sz);
+// Load the MJCF xml and check that MuJoCo's torques (both routes) equal ts_dyn_rne of rigid (a
+// model without rotor, friction or springs) on the first samples of tr, which must outlive *out.
+// 0 on success; -1 with a message in err.
+int ts_mj_open(ts_mj** out, const char* xml, const ts_model* rigid, const ts_traj* tr,
+               ts_mj_info* info, char* err, size_t err_sz);
+
+// one pass of a route over the whole trajectory: its time (s)
+double ts_mj_run(ts_mj* h, ts_mj_route route);
+
+void ts_mj_close(ts_mj* h);
 
 #endif  // TS_BENCH_MUJOCO_H

@@ -17,9 +17,9 @@ static const char* usage =
     "\n"
     "Speed per sample (ns) and per trajectory (us) of N random states (default 1000), the median\n"
     "of R runs (default 21): rne one sample at a time, rne batched (4 samples together), rne\n"
-    "batched on T threads (default: every core), le one at a time and batched, le with every\n"
-    "term; then the CSV\n"
-    "reader and writer on the same states. Without MODEL, the bundled 2-link, 6-DoF (PUMA 560)\n"
+    "batched on T threads (a ts_dyn_pool, default: every core), le one at a time and batched, le\n"
+    "with every term; then the CSV reader and writer on the same states. Without MODEL, the "
+    "bundled 2-link, 6-DoF (PUMA 560)\n"
     "and 7-DoF (Panda) arms. A model with an MJCF beside it (XML, or the bundled\n"
     "tests/bench/<name>.xml) is also run through MuJoCo when the build has it: the torques are\n"
     "checked to agree (1e-9 relative), then both are timed on the rigid-body model (no rotor,\n"
@@ -51,6 +51,7 @@ typedef struct bench {
   ts_traj* tr;
   double *tau, *terms, *runs;
   int repeat, threads;
+  ts_dyn_pool* pool;  // the threads of the threaded cases, started once
 } bench;
 
 // one run of a case over the whole trajectory (s)
@@ -71,7 +72,7 @@ static double run_case(bench* B, bench_case c) {
       }
       break;
     case CASE_RNE_THREADS:
-    case CASE_RIGID_THREADS: ts_dyn_traj_parallel(m, method, B->tau, NULL, tr, B->threads); break;
+    case CASE_RIGID_THREADS: ts_dyn_pool_traj(B->pool, m, method, B->tau, NULL, tr); break;
     default:  // batched, with the terms for CASE_LE_TERMS
       ts_dyn_inverse_batch(m, B->w, method, tr->ns, B->tau, c == CASE_LE_TERMS ? B->terms : NULL,
                            tr->q, tr->qd, tr->qdd);
@@ -159,7 +160,7 @@ static int bench_model(const char* path, size_t ns, int repeat, int threads, con
     return ts_cli_exit_code(st);
   }
   size_t n = (size_t)m->n;
-  bench B = {m, NULL, NULL, NULL, NULL, NULL, NULL, repeat, threads};
+  bench B = {m, NULL, NULL, NULL, NULL, NULL, NULL, repeat, threads, NULL};
   ts_model* rigid = ts_model_clone(m);
   B.rigid = rigid;
   B.tr = ts_traj_create(m->n, ns);
@@ -167,10 +168,11 @@ static int bench_model(const char* path, size_t ns, int repeat, int threads, con
   B.tau = malloc(ns * n * sizeof *B.tau);
   B.terms = malloc(ns * n * TS_TERM_COUNT * sizeof *B.terms);
   B.runs = malloc((size_t)repeat * sizeof *B.runs);
+  B.pool = ts_dyn_pool_create(m, threads);
   csv_cap = 64 + n * 96 + ns * (1 + 3 * n) * 32;
   csv_text = malloc(csv_cap);
   int rc = TS_EXIT_OK;
-  if (!rigid || !B.tr || !B.w || !B.tau || !B.terms || !B.runs || !csv_text) {
+  if (!rigid || !B.tr || !B.w || !B.tau || !B.terms || !B.runs || !B.pool || !csv_text) {
     ts_cli_error("out of memory");
     rc = TS_EXIT_INTERNAL;
     goto done;
@@ -194,7 +196,7 @@ static int bench_model(const char* path, size_t ns, int repeat, int threads, con
     }
   }
   char label[64];
-  snprintf(label, sizeof label, "rne batch, %d threads", threads);
+  snprintf(label, sizeof label, "rne batch, %d threads", ts_dyn_pool_threads(B.pool));
   const struct {
     bench_case c;
     const char* label;
@@ -224,43 +226,70 @@ static int bench_model(const char* path, size_t ns, int repeat, int threads, con
     printf("%-16s %3d  MuJoCo: not in this build (install libmujoco-dev and rebuild)\n", m->name,
            m->n);
   } else if (xml) {
-    ts_mj_bench mj;
-    if (ts_mj_bench_run(xml, rigid, B.tr, repeat, &mj, err, sizeof err) != 0) {
+    ts_mj* mj = NULL;
+    ts_mj_info info;
+    if (ts_mj_open(&mj, xml, rigid, B.tr, &info, err, sizeof err) != 0) {
       fprintf(stderr, "%s\n", err);
       rc = TS_EXIT_INPUT;
       goto done;
     }
-    int agree = mj.max_rel <= 1e-9;
+    int agree = info.max_rel <= 1e-9;
     printf("%-16s %3d  MuJoCo %s on %s (rigid body): torques agree to %.1e over %zu samples%s\n",
-           m->name, m->n, mj.version, xml, mj.max_rel, mj.checked,
+           m->name, m->n, info.version, xml, info.max_rel, info.checked,
            agree ? "" : " -- NOT within 1e-9, no timing");
     if (!agree) {
       fprintf(stderr,
               "%s: error: MuJoCo's torques differ from the model's (%.2g relative): is it "
               "the same arm?\n",
-              xml, mj.max_rel);
+              xml, info.max_rel);
+      ts_mj_close(mj);
       rc = TS_EXIT_INPUT;
       goto done;
     }
-    double s_inv = mj.ns_inverse * 1e-9 * (double)ns, s_route = mj.ns_route * 1e-9 * (double)ns;
-    print_row(m->name, m->n, "mujoco mj_inverse", s_inv, ns, "");
-    print_row(m->name, m->n, "mujoco rne route", s_route, ns,
-              "mj_kinematics, mj_comPos, mj_comVel, mj_rne");
+    // interleaved: every run of ours right after one of MuJoCo's rne route, so that a slower
+    // spell of a shared machine slows both; each ratio is the median of the runs' ratios
+    enum { NOURS = 3 };
     const struct {
       bench_case c;
       const char* label;
-    } ours[] = {{CASE_RIGID_RNE, "rne (rigid)"},
-                {CASE_RIGID_BATCH, "rne batch (rigid)"},
-                {CASE_RIGID_THREADS, "rne batch+threads"}};
-    for (int r = 0; r < 3; r++) {
-      double s = median(&B, one_case, ours[r].c);
-      snprintf(note, sizeof note, "%.3fx the mujoco rne route", s / s_route);
-      print_row(m->name, m->n, ours[r].label, s, ns, note);
+    } ours[NOURS] = {{CASE_RIGID_RNE, "rne (rigid)"},
+                     {CASE_RIGID_BATCH, "rne batch (rigid)"},
+                     {CASE_RIGID_THREADS, "rne batch+threads"}};
+    size_t R = (size_t)repeat;
+    double* t = malloc((2 + 2 * NOURS) * R * sizeof *t);
+    if (!t) {
+      ts_mj_close(mj);
+      ts_cli_error("out of memory");
+      rc = TS_EXIT_INTERNAL;
+      goto done;
     }
+    double *t_inv = t, *t_route = t + R;
+    for (size_t r = 0; r < R; r++) {
+      t_inv[r] = ts_mj_run(mj, TS_MJ_INVERSE);
+      for (int c = 0; c < NOURS; c++) {
+        t_route[r] = ts_mj_run(mj, TS_MJ_RNE);
+        double s = run_case(&B, ours[c].c);
+        t[(2 + 2 * (size_t)c) * R + r] = s;
+        t[(3 + 2 * (size_t)c) * R + r] = s / t_route[r];
+      }
+    }
+    ts_mj_close(mj);
+    for (size_t k = 0; k < 2 + 2 * NOURS; k++) {
+      qsort(t + k * R, R, sizeof *t, ts_cli_cmp_double);
+    }
+    print_row(m->name, m->n, "mujoco mj_inverse", t_inv[R / 2], ns, "");
+    print_row(m->name, m->n, "mujoco rne route", t_route[R / 2], ns,
+              "mj_kinematics, mj_comPos, mj_comVel, mj_rne");
+    for (int c = 0; c < NOURS; c++) {
+      snprintf(note, sizeof note, "%.3fx the mujoco rne route", t[(3 + 2 * (size_t)c) * R + R / 2]);
+      print_row(m->name, m->n, ours[c].label, t[(2 + 2 * (size_t)c) * R + R / 2], ns, note);
+    }
+    free(t);
   }
 done:
   free(csv_text), csv_text = NULL;
   free(B.runs), free(B.terms), free(B.tau);
+  ts_dyn_pool_destroy(B.pool);
   ts_dyn_ws_destroy(B.w);
   ts_traj_destroy(B.tr);
   ts_model_destroy(rigid);

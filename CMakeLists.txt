@@ -65,6 +65,11 @@ set(TS_SOURCES
   src/number_parse.cc
 )
 
+# The one-sample dynamics run 10 % faster without the compiler's SLP vectoriser, which packs their
+# 3-vectors into half-used registers; the batches use vector types, which it does not touch.
+set_source_files_properties(src/dynamics.c PROPERTIES COMPILE_OPTIONS
+  "$<$<C_COMPILER_ID:GNU>:-fno-tree-slp-vectorize>;$<$<C_COMPILER_ID:Clang>:-fno-slp-vectorize>")
+
 # one set of objects, linked into the static and the shared library
 add_library(ts_objects OBJECT ${TS_SOURCES})
 target_include_directories(ts_objects PUBLIC include PRIVATE src)

@@ -43,7 +43,7 @@ struct ts_dyn_ws {
   double (*bc)[13];         // composite inertia of bodies i..n-1
   double (*v)[6];           // body velocity J_i qd
   double (*z)[6];           // velocity-product acceleration Jdot_i qd
-  double (*qc)[6];          // sum over bodies i..n-1 of v_l x* I_l v_l + I_l Jdot_l qd
+  double (*pre)[6];         // sum over j < i of S_j qdd_j (ts_dyn_le)
   double (*u)[6];           // composite inertia times axis, Ic_i S_i
   double* tmp;              // 4 n scratch values
   // batches of TS_LANES samples, lane-minor (structure of arrays) so that loops over the lanes
@@ -103,7 +103,7 @@ ts_dyn_ws* ts_dyn_ws_create(const ts_model* m) {
   TS_TAKE(bc, 13);
   TS_TAKE(v, 6);
   TS_TAKE(z, 6);
-  TS_TAKE(qc, 6);
+  TS_TAKE(pre, 6);
   TS_TAKE(u, 6);
   TS_TAKE(bE, 9 * TS_LANES);
   TS_TAKE(br, 3 * TS_LANES);
@@ -604,10 +604,9 @@ static void le_lanes(const ts_model* m, ts_dyn_ws* w, double* out, size_t ostrid
   }
   // back: Ic_i = I_i + Ic_(i+1); (M qdd)_i = S_i' (sum over j >= i of Ic_j S_j qdd_j) +
   // (Ic_i S_i)' (sum over j < i of S_j qdd_j); G_i = -S_i' Ic_i [0; g]; (C qd)_i = S_i' qc_i
-  vd Ic[13], suf[6], qs[6], ag[6];
+  vd Ic[13], suf[6], qs[6];
   for (int k = 0; k < 13; k++) Ic[k] = zero;
   for (int k = 0; k < 6; k++) suf[k] = qs[k] = zero;
-  for (int k = 0; k < 3; k++) ag[k] = zero, ag[3 + k] = zero + m->gravity[k];
   for (int i = n - 1; i >= 0; i--) {
     const vd* S = lS[i];
     const vd* b = lbm[i];
@@ -620,7 +619,12 @@ static void le_lanes(const ts_model* m, ts_dyn_ws* w, double* out, size_t ostrid
     v_dot6(&d2, u, lpre[i]);
     d1 = d1 + d2;
     v_scatter(out + i, ostride, &d1);
-    v_inertia_mul(f, Ic, ag);
+    // le_gravity_term: [h x g; m g]
+    const double* gv = m->gravity;
+    f[0] = Ic[2] * gv[2] - Ic[3] * gv[1];
+    f[1] = Ic[3] * gv[0] - Ic[1] * gv[2];
+    f[2] = Ic[1] * gv[1] - Ic[2] * gv[0];
+    for (int k = 0; k < 3; k++) f[3 + k] = Ic[0] * gv[k];
     v_dot6(&d1, S, f);
     d1 = -d1;
     v_scatter(out + 2 * un + i, ostride, &d1);
@@ -641,46 +645,51 @@ static void le_lanes(const ts_model* m, ts_dyn_ws* w, double* out, size_t ostrid
 // Lagrange-Euler (base frame, link Jacobians)
 //------------------------------------------------------------------------------------------------
 
-// pose of every joint frame in the base frame, the joint axes S_i and the body inertias
+// link i: the pose of its joint frame in the base frame (from the parent's, Rprev and pprev,
+// which become link i's), its joint axis S_i and its body inertia at the base origin
+static void le_link(const ts_model* m, ts_dyn_ws* w, int i, const double* q, double Rprev[9],
+                    double pprev[3]) {
+  const ts_joint* j = &m->joints[i];
+  const ts_joint_derived* d = &j->dv;
+  double* R = w->R[i];
+  double* p = w->p[i];
+  double* S = w->S[i];
+  // F_i = F_(i-1) X_i Jz(q_i)
+  double t[3];
+  ts_m3_mul(R, Rprev, d->X_R);
+  ts_m3_mulv(t, Rprev, d->X_p);
+  for (int k = 0; k < 3; k++) p[k] = pprev[k] + t[k];
+  if (j->type == TS_JOINT_REVOLUTE) {
+    double c, sn;
+    ts_sincos(q[i], &sn, &c);
+    ts_m3_mul_rotz(R, R, c, sn);
+  } else {
+    p[0] += R[2] * q[i];
+    p[1] += R[5] * q[i];
+    p[2] += R[8] * q[i];
+  }
+  // revolute S = [z; p x z], prismatic S = [0; z], z the third column of R
+  double zax[3] = {R[2], R[5], R[8]};
+  if (j->type == TS_JOINT_REVOLUTE) {
+    memcpy(S, zax, sizeof zax);
+    ts_v3_cross(S + 3, p, zax);
+  } else {
+    memset(S, 0, 3 * sizeof(double));
+    memcpy(S + 3, zax, sizeof zax);
+  }
+  double* b = w->bm[i];
+  b[0] = d->mass;
+  ts_body_transform(b + 1, b + 4, d->mass, d->h, d->I_o, R, p);
+  memcpy(Rprev, R, 9 * sizeof(double));
+  memcpy(pprev, p, 3 * sizeof(double));
+}
+
+// every link's le_link, then the composite inertias Ic_i = sum over l >= i of I_l (all at the
+// base origin, so they add) and u_i = Ic_i S_i
 static void le_kinematics(const ts_model* m, ts_dyn_ws* w, const double* q) {
   double Rprev[9], pprev[3] = {0, 0, 0};
   ts_m3_identity(Rprev);
-  for (int i = 0; i < m->n; i++) {
-    const ts_joint* j = &m->joints[i];
-    const ts_joint_derived* d = &j->dv;
-    double* R = w->R[i];
-    double* p = w->p[i];
-    double* S = w->S[i];
-    // F_i = F_(i-1) X_i Jz(q_i)
-    double t[3];
-    ts_m3_mul(R, Rprev, d->X_R);
-    ts_m3_mulv(t, Rprev, d->X_p);
-    for (int k = 0; k < 3; k++) p[k] = pprev[k] + t[k];
-    if (j->type == TS_JOINT_REVOLUTE) {
-      double c, sn;
-      ts_sincos(q[i], &sn, &c);
-      ts_m3_mul_rotz(R, R, c, sn);
-    } else {
-      p[0] += R[2] * q[i];
-      p[1] += R[5] * q[i];
-      p[2] += R[8] * q[i];
-    }
-    // revolute S = [z; p x z], prismatic S = [0; z], z the third column of R
-    double zax[3] = {R[2], R[5], R[8]};
-    if (j->type == TS_JOINT_REVOLUTE) {
-      memcpy(S, zax, sizeof zax);
-      ts_v3_cross(S + 3, p, zax);
-    } else {
-      memset(S, 0, 3 * sizeof(double));
-      memcpy(S + 3, zax, sizeof zax);
-    }
-    double* b = w->bm[i];
-    b[0] = d->mass;
-    ts_body_transform(b + 1, b + 4, d->mass, d->h, d->I_o, R, p);
-    memcpy(Rprev, R, sizeof Rprev);
-    memcpy(pprev, p, sizeof pprev);
-  }
-  // composite inertias Ic_i = sum over l >= i of I_l (all at the base origin, so they add)
+  for (int i = 0; i < m->n; i++) le_link(m, w, i, q, Rprev, pprev);
   for (int i = m->n - 1; i >= 0; i--) {
     for (int k = 0; k < 13; k++) {
       w->bc[i][k] = w->bm[i][k] + (i + 1 < m->n ? w->bc[i + 1][k] : 0.0);
@@ -689,66 +698,71 @@ static void le_kinematics(const ts_model* m, ts_dyn_ws* w, const double* q) {
   }
 }
 
-// G_i = dP/dq_i with P = -sum m_l g . c_l: G_i = -S_i' Ic_i [0; g]
+// G_i = dP/dq_i with P = -sum m_l g . c_l: G_i = -S_i' Ic_i [0; g], where the composite
+// inertia (m, h, I) maps the motion [0; g] to the force [h x g; m g]
+static double le_gravity_term(const double Ic[13], const double S[6], const double g[3]) {
+  double f[6];
+  ts_v3_cross(f, Ic + 1, g);
+  for (int k = 0; k < 3; k++) f[3 + k] = Ic[0] * g[k];
+  return -dot6(S, f);
+}
+
 static void le_gravity(const ts_model* m, ts_dyn_ws* w, double* G) {
-  static const double zero3[3] = {0, 0, 0};
-  for (int i = 0; i < m->n; i++) {
-    double ag[6], f[6];
-    memcpy(ag, zero3, sizeof zero3);
-    memcpy(ag + 3, m->gravity, 3 * sizeof(double));
-    inertia_mul(f, w->bc[i], ag);
-    G[i] = -dot6(w->S[i], f);
-  }
+  for (int i = 0; i < m->n; i++) G[i] = le_gravity_term(w->bc[i], w->S[i], m->gravity);
 }
 
 void ts_dyn_le(const ts_model* m, ts_dyn_ws* w, double* Mqdd, double* Cqd, double* G,
                const double* q, const double* qd, const double* qdd) {
   int n = m->n;
-  le_kinematics(m, w, q);
-
-  if (Mqdd) {
-    // M_ij = S_i' Ic_max(i,j) S_j, from K = 1/2 sum v_l' I_l v_l with v_l = J_l qd; so
-    // (M qdd)_i = S_i' sum_(j>=i) Ic_j S_j qdd_j + (Ic_i S_i)' sum_(j<i) S_j qdd_j
-    double suf[6] = {0}, pre[6] = {0};
-    for (int i = n - 1; i >= 0; i--) {
-      for (int k = 0; k < 6; k++) suf[k] += w->u[i][k] * qdd[i];
-      w->tmp[i] = dot6(w->S[i], suf);
+  // out along the chain: poses, axes, body inertias; for M qdd the sums over j < i of S_j qdd_j;
+  // for C qd the body velocities v_i = J_i qd and z_i = Jdot_i qd, where dS_j/dt = v_j x S_j
+  double Rprev[9], pprev[3] = {0, 0, 0}, pre[6] = {0}, vp[6] = {0}, zp[6] = {0};
+  ts_m3_identity(Rprev);
+  for (int i = 0; i < n; i++) {
+    le_link(m, w, i, q, Rprev, pprev);
+    const double* S = w->S[i];
+    if (Mqdd) {
+      memcpy(w->pre[i], pre, sizeof pre);
+      for (int k = 0; k < 6; k++) pre[k] += S[k] * qdd[i];
     }
-    for (int i = 0; i < n; i++) {
-      Mqdd[i] = w->tmp[i] + dot6(w->u[i], pre);
-      for (int k = 0; k < 6; k++) pre[k] += w->S[i][k] * qdd[i];
+    if (Cqd) {
+      double sq[6], c[6];
+      for (int k = 0; k < 6; k++) sq[k] = S[k] * qd[i], vp[k] = vp[k] + sq[k];
+      crm(c, vp, sq);
+      for (int k = 0; k < 6; k++) zp[k] = zp[k] + c[k];
+      memcpy(w->v[i], vp, sizeof vp);
+      memcpy(w->z[i], zp, sizeof zp);
     }
   }
-
-  if (G) le_gravity(m, w, G);
-
-  if (Cqd) {
-    // body velocities v_l = J_l qd and Jdot_l qd, where dS_j/dt = v_j x S_j
-    double vp[6] = {0}, zp[6] = {0};
-    for (int i = 0; i < n; i++) {
-      double sq[6], c[6];
-      for (int k = 0; k < 6; k++) sq[k] = w->S[i][k] * qd[i], w->v[i][k] = vp[k] + sq[k];
-      crm(c, w->v[i], sq);
-      for (int k = 0; k < 6; k++) w->z[i][k] = zp[k] + c[k];
-      memcpy(vp, w->v[i], sizeof vp);
-      memcpy(zp, w->z[i], sizeof zp);
+  // back, with the composite inertia Ic_i = I_i + Ic_(i+1):
+  // - M_ij = S_i' Ic_max(i,j) S_j, from K = 1/2 sum v_l' I_l v_l with v_l = J_l qd; so
+  //   (M qdd)_i = S_i' sum_(j>=i) Ic_j S_j qdd_j + (Ic_i S_i)' sum_(j<i) S_j qdd_j
+  // - G_i = dP/dq_i with P = -sum m_l g . c_l: G_i = -S_i' Ic_i [0; g]
+  // - C qd = Mdot qd - 1/2 d(qd' M qd)/dq, with qc_i = sum over l >= i of (dI_l/dt v_l +
+  //   I_l Jdot_l qd) and dI/dt v = v x* I v - I (v x v) = v x* I v:
+  //     (Mdot qd)_i = (v_i x S_i)' pc_i + S_i' qc_i (pc_i the subtree's momentum)
+  //     1/2 qd' dM/dq_i qd = -(S_i x v_i)' pc_i = (v_i x S_i)' pc_i
+  //   the pc terms cancel, leaving (C qd)_i = S_i' qc_i
+  double Ic[13] = {0}, suf[6] = {0}, qs[6] = {0};
+  for (int i = n - 1; i >= 0; i--) {
+    const double* S = w->S[i];
+    const double* b = w->bm[i];
+    for (int k = 0; k < 13; k++) Ic[k] = b[k] + Ic[k];
+    if (Mqdd) {
+      double u[6];
+      inertia_mul(u, Ic, S);
+      for (int k = 0; k < 6; k++) suf[k] += u[k] * qdd[i];
+      Mqdd[i] = dot6(S, suf) + dot6(u, w->pre[i]);
     }
-    // subtree sums: pc_i = sum I_l v_l (the momentum), qc_i = sum (dI_l/dt v_l + I_l Jdot_l qd),
-    // with dI/dt v = v x* I v - I (v x v) = v x* I v
-    double qs[6] = {0};
-    for (int i = n - 1; i >= 0; i--) {
+    if (G) G[i] = le_gravity_term(Ic, S, m->gravity);
+    if (Cqd) {
       double Iv[6], vIv[6], Iz[6];
-      inertia_mul(Iv, w->bm[i], w->v[i]);
+      inertia_mul(Iv, b, w->v[i]);
       crf(vIv, w->v[i], Iv);
-      inertia_mul(Iz, w->bm[i], w->z[i]);
+      inertia_mul(Iz, b, w->z[i]);
       for (int k = 0; k < 6; k++) qs[k] += vIv[k] + Iz[k];
-      memcpy(w->qc[i], qs, sizeof qs);
+      Cqd[i] = dot6(S, qs);
     }
-    // C qd = Mdot qd - 1/2 d(qd' M qd)/dq, with
-    //   (Mdot qd)_i = (v_i x S_i)' pc_i + S_i' qc_i
-    //   1/2 qd' dM/dq_i qd = -(S_i x v_i)' pc_i = (v_i x S_i)' pc_i
-    // the pc terms cancel, leaving (C qd)_i = S_i' qc_i
-    for (int i = 0; i < n; i++) Cqd[i] = dot6(w->S[i], w->qc[i]);
   }
 }
 

@@ -269,7 +269,8 @@ void ts_dyn_rne(const ts_model* m, ts_dyn_ws* w, double* tau, const double* q, c
 
 // unaligned: the workspace and the caller's arrays are only aligned to a double; vd values pass
 // by pointer only, as arguments or results they would have an ABI that depends on the
-// instruction set
+// instruction set. A number x goes to every lane as x - zero, which keeps the sign of a zero
+// (zero + x would make -0 into +0, and the lanes would differ from the one-sample routines).
 typedef double vd __attribute__((vector_size(LN * sizeof(double)), aligned(sizeof(double))));
 typedef long long vl __attribute__((vector_size(LN * sizeof(double)), aligned(sizeof(double))));
 
@@ -430,7 +431,7 @@ static void rne_lanes(const ts_model* m, ts_dyn_ws* w, double* out, size_t ostri
   vd om[NG][3], v[NG][3], dom[NG][3], dv[NG][3];
   for (int G = 0; G < NG; G++) {
     for (int k = 0; k < 3; k++) {
-      om[G][k] = v[G][k] = dom[G][k] = zero, dv[G][k] = zero + (g ? -g[k] : 0.0);
+      om[G][k] = v[G][k] = dom[G][k] = zero, dv[G][k] = (g ? -g[k] : 0.0) - zero;
     }
   }
   for (int i = 0; i < n; i++) {
@@ -452,11 +453,11 @@ static void rne_lanes(const ts_model* m, ts_dyn_ws* w, double* out, size_t ostri
           double x = d->X_R[3 * row], y = d->X_R[3 * row + 1], zz = d->X_R[3 * row + 2];
           E[3 * row] = c * x + sn * y;
           E[3 * row + 1] = -sn * x + c * y;
-          E[3 * row + 2] = zero + zz;
+          E[3 * row + 2] = zz - zero;
         }
-        for (int k = 0; k < 3; k++) r[k] = zero + d->X_p[k];
+        for (int k = 0; k < 3; k++) r[k] = d->X_p[k] - zero;
       } else {
-        for (int k = 0; k < 9; k++) E[k] = zero + d->X_R[k];
+        for (int k = 0; k < 9; k++) E[k] = d->X_R[k] - zero;
         for (int k = 0; k < 3; k++) r[k] = d->X_p[k] + d->X_R[3 * k + 2] * qi;
       }
       // motion of the parent seen at this frame's origin, in this frame; then the joint's
@@ -566,7 +567,7 @@ static void le_lanes(const ts_model* m, ts_dyn_ws* w, double* out, size_t ostrid
     // ts_body_transform lane by lane; the body's own parameters are constant
     vd* b = lbm[i];
     const double mass = d->mass;
-    b[0] = zero + mass;
+    b[0] = mass - zero;
     vd RI[9], hA[3];
     v_m3_mul_c(RI, R, d->I_o);
     for (int a = 0; a < 3; a++) {
@@ -1149,6 +1150,13 @@ ts_status ts_dyn_traj_parallel(const ts_model* m, ts_method method, double* tau,
                                const ts_traj* tr, int nthreads) {
   if (!m || !tr || tr->ndof != m->n || method < 0 || method >= TS_METHOD_COUNT || nthreads < 0)
     return TS_ERR_USAGE;
+  if (nthreads == 0) {
+    long nc = sysconf(_SC_NPROCESSORS_ONLN);
+    nthreads = nc > 0 ? (int)(nc < 256 ? nc : 256) : 1;
+  }
+  // no more threads than shares of at least 256 samples: a short trajectory starts none
+  size_t shares = (tr->ns + 255) / 256;
+  if (shares < (size_t)nthreads) nthreads = shares > 1 ? (int)shares : 1;
   ts_dyn_pool* p = ts_dyn_pool_create(m, nthreads);
   if (!p) return TS_ERR_NOMEM;
   ts_status st = ts_dyn_pool_traj(p, m, method, tau, terms, tr);

@@ -843,35 +843,122 @@ static void whole_trajectory_matches_samples(void** state) {
 }
 
 // the batch routine (4 samples in lanes for rne, 2 or 4 for le) gives the scalar results bit for
-// bit, with and without the terms, for any number of samples (the remainder runs one by one)
+// bit (zeros with their sign), with and without the terms, for any number of samples (the
+// remainder runs one by one): on random chains, and on axis-aligned ones (DH angles of 0, gravity
+// straight down, states at rest), whose transforms and terms are full of signed zeros
 static void batch_equals_scalar_bit_for_bit(void** state) {
   (void)state;
   enum { NS = 39 };
-  for (int n = 1; n <= 7; n++) {
-    ts_model* m = random_chain(n, 1);
-    for (int i = 0; i < n; i++)
-      m->joints[i].viscous = urand(0, 1), m->joints[i].coulomb = urand(0, 1);
+  for (int aligned = 0; aligned < 2; aligned++) {
+    for (int n = 1; n <= 7; n++) {
+      ts_model* m = random_chain(n, 1);
+      for (int i = 0; i < n; i++) {
+        ts_joint* j = &m->joints[i];
+        j->viscous = urand(0, 1), j->coulomb = urand(0, 1);
+        if (aligned) {
+          j->kin = TS_KIN_DH, j->alpha = 0, j->theta = 0;
+          j->type = i % 2 ? TS_JOINT_PRISMATIC : TS_JOINT_REVOLUTE;
+        }
+      }
+      if (aligned) m->gravity[0] = m->gravity[1] = 0;
+      must_update(m);
+      ts_dyn_ws* w = ts_dyn_ws_create(m);
+      double q[NS * 7], qd[NS * 7], qdd[NS * 7];
+      for (int k = 0; k < NS; k++) {
+        random_state(n, q + n * k, qd + n * k, qdd + n * k);
+        for (int i = 0; aligned && i < n; i++) {
+          if (k % 3 == 0) qd[n * k + i] = 0;
+          if (k % 2 == 0) qdd[n * k + i] = 0;
+          if (k % 5 == 0) q[n * k + i] = 0;
+        }
+      }
+      qd[0] = 0;  // the Coulomb sign at rest
+      static double tb[NS * 7], tt[NS * 7 * TS_TERM_COUNT], one[7], onet[7 * TS_TERM_COUNT];
+      for (int meth = 0; meth < TS_METHOD_COUNT; meth++) {
+        for (int with_terms = 0; with_terms < 2; with_terms++) {
+          for (size_t ns = 0; ns <= NS; ns += (ns < 9 ? 1 : 10)) {
+            ts_dyn_inverse_batch(m, w, (ts_method)meth, ns, tb, with_terms ? tt : NULL, q, qd, qdd);
+            for (size_t k = 0; k < ns; k++) {
+              ts_dyn_inverse(m, w, (ts_method)meth, one, with_terms ? onet : NULL, q + n * k,
+                             qd + n * k, qdd + n * k);
+              for (int i = 0; i < n; i++) {
+                if (memcmp(&tb[n * k + i], &one[i], sizeof one[i]) != 0)
+                  fail_msg("aligned %d n %d method %d terms %d sample %zu joint %d: %.17g vs %.17g",
+                           aligned, n, meth, with_terms, k, i, tb[n * k + i], one[i]);
+              }
+              for (int e = 0; with_terms && e < TS_TERM_COUNT * n; e++) {
+                const double* b = &tt[(size_t)TS_TERM_COUNT * n * k + e];
+                if (memcmp(b, &onet[e], sizeof *b) != 0)
+                  fail_msg("aligned %d n %d method %d sample %zu term value %d: %.17g vs %.17g",
+                           aligned, n, meth, k, e, *b, onet[e]);
+              }
+            }
+          }
+        }
+      }
+      ts_dyn_ws_destroy(w);
+      ts_model_destroy(m);
+    }
+  }
+}
+
+// signed zeros through the lanes: joint transforms set to signed permutations with -0 and +0 in
+// their empty entries (written into the derived fields, as DH or URDF frames can produce them),
+// offsets, first moments, gravity and states of +-0 and +-1; batch and one sample agree bit for
+// bit (a broadcast as zero + x once made -0 into +0)
+static void batch_signed_zeros(void** state) {
+  (void)state;
+  static const double zs[] = {0.0, -0.0, 0.5, -0.5}, gs[] = {0.0, -0.0, 9.81, -9.81};
+  static const double qs[] = {0.0, -0.0, 1.0, -1.0};
+  uint64_t r = 0x2545F4914F6CDD1DULL;
+#define RND() (r ^= r << 13, r ^= r >> 7, r ^= r << 17, r)
+  for (int trial = 0; trial < 3000; trial++) {
+    int n = 1 + (int)(RND() % 3);
+    ts_model* m = ts_model_create(n);
+    for (int i = 0; i < n; i++) {
+      ts_joint* j = &m->joints[i];
+      snprintf(j->name, sizeof j->name, "j%d", i + 1);
+      j->type = RND() % 3 ? TS_JOINT_REVOLUTE : TS_JOINT_PRISMATIC;
+      j->link.mass = 1, j->link.inertia[0] = j->link.inertia[1] = j->link.inertia[2] = 0.1;
+    }
     must_update(m);
+    for (int k = 0; k < 3; k++) m->gravity[k] = gs[RND() % 4];
+    for (int i = 0; i < n; i++) {
+      ts_joint_derived* d = &m->joints[i].dv;
+      int perm[3] = {0, 1, 2};
+      for (int a = 2; a > 0; a--) {
+        int b = (int)(RND() % (uint64_t)(a + 1)), t = perm[a];
+        perm[a] = perm[b], perm[b] = t;
+      }
+      for (int row = 0; row < 3; row++)
+        for (int c = 0; c < 3; c++)
+          d->X_R[3 * row + c] =
+              perm[row] == c ? (RND() % 2 ? 1.0 : -1.0) : (RND() % 2 ? 0.0 : -0.0);
+      for (int k = 0; k < 3; k++) d->X_p[k] = zs[RND() % 4], d->h[k] = zs[RND() % 4];
+      d->mass = RND() % 2 ? 1.0 : 0.0;
+      for (int k = 0; k < 9; k++) d->I_o[k] = k % 4 == 0 && RND() % 2 ? 0.1 : 0.0;
+    }
     ts_dyn_ws* w = ts_dyn_ws_create(m);
-    double q[NS * 7], qd[NS * 7], qdd[NS * 7];
-    for (int k = 0; k < NS; k++) random_state(n, q + n * k, qd + n * k, qdd + n * k);
-    qd[0] = 0;  // the Coulomb sign at rest
-    static double tb[NS * 7], tt[NS * 7 * TS_TERM_COUNT], one[7], onet[7 * TS_TERM_COUNT];
+    enum { NS = 8 };
+    double q[NS * 3], qd[NS * 3], qdd[NS * 3], tb[NS * 3], tt[NS * 3 * TS_TERM_COUNT], one[3],
+        onet[3 * TS_TERM_COUNT];
+    for (int k = 0; k < NS * n; k++)
+      q[k] = qs[RND() % 4], qd[k] = qs[RND() % 4], qdd[k] = qs[RND() % 4];
     for (int meth = 0; meth < TS_METHOD_COUNT; meth++) {
-      for (int with_terms = 0; with_terms < 2; with_terms++) {
-        for (size_t ns = 0; ns <= NS; ns += (ns < 9 ? 1 : 10)) {
-          ts_dyn_inverse_batch(m, w, (ts_method)meth, ns, tb, with_terms ? tt : NULL, q, qd, qdd);
-          for (size_t k = 0; k < ns; k++) {
-            ts_dyn_inverse(m, w, (ts_method)meth, one, with_terms ? onet : NULL, q + n * k,
-                           qd + n * k, qdd + n * k);
-            for (int i = 0; i < n; i++) {
-              if (tb[n * k + i] != one[i])
-                fail_msg("n %d method %d terms %d sample %zu joint %d: %.17g vs %.17g", n, meth,
-                         with_terms, k, i, tb[n * k + i], one[i]);
-            }
-            for (int e = 0; with_terms && e < TS_TERM_COUNT * n; e++) {
-              assert_true(tt[(size_t)TS_TERM_COUNT * n * k + e] == onet[e]);
-            }
+      for (int wt = 0; wt < 2; wt++) {
+        ts_dyn_inverse_batch(m, w, (ts_method)meth, NS, tb, wt ? tt : NULL, q, qd, qdd);
+        for (int k = 0; k < NS; k++) {
+          ts_dyn_inverse(m, w, (ts_method)meth, one, wt ? onet : NULL, q + n * k, qd + n * k,
+                         qdd + n * k);
+          for (int i = 0; i < n; i++) {
+            if (memcmp(&tb[n * k + i], &one[i], sizeof one[i]) != 0)
+              fail_msg("trial %d method %d terms %d sample %d joint %d: %g vs %g", trial, meth, wt,
+                       k, i, tb[n * k + i], one[i]);
+          }
+          for (int e = 0; wt && e < TS_TERM_COUNT * n; e++) {
+            if (memcmp(&tt[TS_TERM_COUNT * n * k + e], &onet[e], sizeof onet[e]) != 0)
+              fail_msg("trial %d method %d sample %d term value %d: %g vs %g", trial, meth, k, e,
+                       tt[TS_TERM_COUNT * n * k + e], onet[e]);
           }
         }
       }
@@ -879,6 +966,7 @@ static void batch_equals_scalar_bit_for_bit(void** state) {
     ts_dyn_ws_destroy(w);
     ts_model_destroy(m);
   }
+#undef RND
 }
 
 // threads split the samples; every thread count gives ts_dyn_traj's numbers bit for bit
@@ -1020,6 +1108,7 @@ static const struct CMUnitTest tests[] = {
     cmocka_unit_test(power_balance),
     cmocka_unit_test(whole_trajectory_matches_samples),
     cmocka_unit_test(batch_equals_scalar_bit_for_bit),
+    cmocka_unit_test(batch_signed_zeros),
     cmocka_unit_test(parallel_equals_serial),
     cmocka_unit_test(pool_jobs_equal_serial),
     cmocka_unit_test(sincos_matches_libm),

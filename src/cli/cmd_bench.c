@@ -255,34 +255,37 @@ static int bench_model(const char* path, size_t ns, int repeat, int threads, con
     } ours[NOURS] = {{CASE_RIGID_RNE, "rne (rigid)"},
                      {CASE_RIGID_BATCH, "rne batch (rigid)"},
                      {CASE_RIGID_THREADS, "rne batch+threads"}};
+    // t: mj_inverse runs, the rne route's runs (NOURS per repeat), then each case's runs and
+    // ratios
     size_t R = (size_t)repeat;
-    double* t = malloc((2 + 2 * NOURS) * R * sizeof *t);
+    double* t = malloc((1 + 3 * NOURS) * R * sizeof *t);
     if (!t) {
       ts_mj_close(mj);
       ts_cli_error("out of memory");
       rc = TS_EXIT_INTERNAL;
       goto done;
     }
-    double *t_inv = t, *t_route = t + R;
+    double *t_inv = t, *t_route = t + R, *t_ours = t + (1 + NOURS) * R;
     for (size_t r = 0; r < R; r++) {
       t_inv[r] = ts_mj_run(mj, TS_MJ_INVERSE);
       for (int c = 0; c < NOURS; c++) {
-        t_route[r] = ts_mj_run(mj, TS_MJ_RNE);
-        double s = run_case(&B, ours[c].c);
-        t[(2 + 2 * (size_t)c) * R + r] = s;
-        t[(3 + 2 * (size_t)c) * R + r] = s / t_route[r];
+        double route = ts_mj_run(mj, TS_MJ_RNE), s = run_case(&B, ours[c].c);
+        t_route[(size_t)c * R + r] = route;
+        t_ours[2 * (size_t)c * R + r] = s;
+        t_ours[(2 * (size_t)c + 1) * R + r] = s / route;
       }
     }
     ts_mj_close(mj);
-    for (size_t k = 0; k < 2 + 2 * NOURS; k++) {
-      qsort(t + k * R, R, sizeof *t, ts_cli_cmp_double);
-    }
+    qsort(t_inv, R, sizeof *t, ts_cli_cmp_double);
+    qsort(t_route, NOURS * R, sizeof *t, ts_cli_cmp_double);
+    for (size_t k = 0; k < 2 * NOURS; k++) qsort(t_ours + k * R, R, sizeof *t, ts_cli_cmp_double);
     print_row(m->name, m->n, "mujoco mj_inverse", t_inv[R / 2], ns, "");
-    print_row(m->name, m->n, "mujoco rne route", t_route[R / 2], ns,
+    print_row(m->name, m->n, "mujoco rne route", t_route[NOURS * R / 2], ns,
               "mj_kinematics, mj_comPos, mj_comVel, mj_rne");
     for (int c = 0; c < NOURS; c++) {
-      snprintf(note, sizeof note, "%.3fx the mujoco rne route", t[(3 + 2 * (size_t)c) * R + R / 2]);
-      print_row(m->name, m->n, ours[c].label, t[(2 + 2 * (size_t)c) * R + R / 2], ns, note);
+      snprintf(note, sizeof note, "%.3fx the mujoco rne route",
+               t_ours[(2 * (size_t)c + 1) * R + R / 2]);
+      print_row(m->name, m->n, ours[c].label, t_ours[2 * (size_t)c * R + R / 2], ns, note);
     }
     free(t);
   }

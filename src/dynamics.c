@@ -287,23 +287,8 @@ static inline void v_scatter(double* x, size_t stride, const vd* v) {
 // ts_sincos_fast on every lane, its selections by masks
 static inline void v_sincos_fast(const vd* xp, vd* s_out, vd* c_out) {
   const vd x = *xp;
-  const double invpio2 = 6.36619772367581382433e-01, pio2_1 = 1.57079632673412561417e+00,
-               pio2_2 = 6.07710050630396597660e-11, pio2_2t = 2.02226624879595063154e-21,
-               magic = 6755399441055744.0;
-  vd fn = (x * invpio2 + magic) - magic;
-  vd r = ((x - fn * pio2_1) - fn * pio2_2) - fn * pio2_2t;
-  vd z = r * r;
-  const double S1 = -1.66666666666666324348e-01, S2 = 8.33333333332248946124e-03,
-               S3 = -1.98412698298579493134e-04, S4 = 2.75573137070700676789e-06,
-               S5 = -2.50507602534068634195e-08, S6 = 1.58969099521155010221e-10;
-  const double C1 = 4.16666666666666019037e-02, C2 = -1.38888888888741095749e-03,
-               C3 = 2.48015872894767294178e-05, C4 = -2.75573143513906633035e-07,
-               C5 = 2.08757232129817482790e-09, C6 = -1.13596475577881948265e-11;
-  vd ps = S2 + z * (S3 + z * (S4 + z * (S5 + z * S6)));
-  vd sr = r + (z * r) * (S1 + z * ps);
-  vd pc = z * (C1 + z * (C2 + z * (C3 + z * (C4 + z * (C5 + z * C6)))));
-  vd hz = 0.5 * z, w = 1.0 - hz;
-  vd cr = w + (((1.0 - w) - hz) + z * pc);
+  const double magic = TS_SINCOS_MAGIC;
+  TS_SINCOS_KERNELS(vd, x, fn, sr, cr)
   const vd zero = {0}, one = zero + 1.0;
   vd h = fn * 0.25, rh = (h + magic) - magic;
   vd fl = rh - (vd)((vl)one & (vl)(rh > h));  // rh - 1 or rh - 0 (= rh)

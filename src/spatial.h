@@ -136,8 +136,8 @@ static inline void ts_m3_rotate_sym(double res[9], const double R[9], const doub
   ts_m3_mul(RI, R, I);
   for (int i = 0; i < 3; i++) {
     for (int j = i; j < 3; j++) {
-      res[3 * i + j] = res[3 * j + i] = RI[3 * i] * R[3 * j] + RI[3 * i + 1] * R[3 * j + 1] +
-                                        RI[3 * i + 2] * R[3 * j + 2];
+      res[3 * i + j] = res[3 * j + i] =
+          RI[3 * i] * R[3 * j] + RI[3 * i + 1] * R[3 * j + 1] + RI[3 * i + 2] * R[3 * j + 2];
     }
   }
 }
@@ -145,9 +145,8 @@ static inline void ts_m3_rotate_sym(double res[9], const double R[9], const doub
 // Rigid-body parameters (m, h = m c, I about the origin) moved from a child frame into its
 // parent, the child's pose being (R, p): h' = R h + m p,
 // I' = R I R' + (2 h_A . p + m |p|^2) 1 - (h_A p' + p h_A' + m p p'), h_A = R h.
-static inline void ts_body_transform(double h_out[3], double I_out[9], double m,
-                                     const double h[3], const double I[9], const double R[9],
-                                     const double p[3]) {
+static inline void ts_body_transform(double h_out[3], double I_out[9], double m, const double h[3],
+                                     const double I[9], const double R[9], const double p[3]) {
   double RIRt[9], hA[3];
   ts_m3_rotate_sym(RIRt, R, I);
   ts_m3_mulv(hA, R, h);
@@ -161,35 +160,42 @@ static inline void ts_body_transform(double h_out[3], double I_out[9], double m,
   for (int i = 0; i < 3; i++) h_out[i] = hA[i] + m * p[i];
 }
 
-
 // sin and cos of x together, with the same result wherever they are computed (one sample or a
 // lane of a batch), in straight-line arithmetic the compiler can vectorise. |x| <= 1e5 (joint
 // angles): Cody-Waite reduction by pi/2 in three parts and the fdlibm kernels on [-pi/4, pi/4],
 // within 2 ulp of the C library (tests/test_dynamics.c); beyond, or not finite, the library's.
 #define TS_SINCOS_FAST_MAX 1e5
 
+// The reduction and the kernels of ts_sincos_fast, for x of type T (double, or a vector type whose
+// operators act lane by lane): fn = x / (pi/2) rounded to an integer (by the 1.5 * 2^52 trick,
+// |x / (pi/2)| < 2^51), sr and cr the sine and cosine of r = x - fn pi/2 (Cody-Waite with pi/2 in
+// three parts, then fdlibm's __kernel_sin and __kernel_cos without the tail of r).
+#define TS_SINCOS_MAGIC 6755399441055744.0  // 1.5 * 2^52
+#define TS_SINCOS_KERNELS(T, x, fn, sr, cr)                                                     \
+  T fn = ((x)*6.36619772367581382433e-01 + TS_SINCOS_MAGIC) - TS_SINCOS_MAGIC;                  \
+  T sr, cr;                                                                                     \
+  {                                                                                             \
+    T r_ = (((x)-fn * 1.57079632673412561417e+00) - fn * 6.07710050630396597660e-11) -          \
+           fn * 2.02226624879595063154e-21;                                                     \
+    T z_ = r_ * r_;                                                                             \
+    T ps_ = 8.33333333332248946124e-03 +                                                        \
+            z_ * (-1.98412698298579493134e-04 +                                                 \
+                  z_ * (2.75573137070700676789e-06 +                                            \
+                        z_ * (-2.50507602534068634195e-08 + z_ * 1.58969099521155010221e-10))); \
+    sr = r_ + (z_ * r_) * (-1.66666666666666324348e-01 + z_ * ps_);                             \
+    T pc_ = z_ * (4.16666666666666019037e-02 +                                                  \
+                  z_ * (-1.38888888888741095749e-03 +                                           \
+                        z_ * (2.48015872894767294178e-05 +                                      \
+                              z_ * (-2.75573143513906633035e-07 +                               \
+                                    z_ * (2.08757232129817482790e-09 +                          \
+                                          z_ * -1.13596475577881948265e-11)))));                \
+    T hz_ = 0.5 * z_, w_ = 1.0 - hz_;                                                           \
+    cr = w_ + (((1.0 - w_) - hz_) + z_ * pc_);                                                  \
+  }
+
 static inline void ts_sincos_fast(double x, double* s_out, double* c_out) {
-  // n = nearest integer to x / (pi/2), by the 1.5 * 2^52 rounding trick (|x / (pi/2)| < 2^51)
-  const double invpio2 = 6.36619772367581382433e-01;
-  const double pio2_1 = 1.57079632673412561417e+00;   // the first 33 bits of pi/2
-  const double pio2_2 = 6.07710050630396597660e-11;   // the next 33 bits
-  const double pio2_2t = 2.02226624879595063154e-21;  // pi/2 - pio2_1 - pio2_2
-  const double magic = 6755399441055744.0;            // 1.5 * 2^52
-  double fn = (x * invpio2 + magic) - magic;
-  double r = ((x - fn * pio2_1) - fn * pio2_2) - fn * pio2_2t;
-  double z = r * r;
-  // fdlibm __kernel_sin and __kernel_cos (without the tail of r)
-  const double S1 = -1.66666666666666324348e-01, S2 = 8.33333333332248946124e-03,
-               S3 = -1.98412698298579493134e-04, S4 = 2.75573137070700676789e-06,
-               S5 = -2.50507602534068634195e-08, S6 = 1.58969099521155010221e-10;
-  const double C1 = 4.16666666666666019037e-02, C2 = -1.38888888888741095749e-03,
-               C3 = 2.48015872894767294178e-05, C4 = -2.75573143513906633035e-07,
-               C5 = 2.08757232129817482790e-09, C6 = -1.13596475577881948265e-11;
-  double ps = S2 + z * (S3 + z * (S4 + z * (S5 + z * S6)));
-  double sr = r + (z * r) * (S1 + z * ps);
-  double pc = z * (C1 + z * (C2 + z * (C3 + z * (C4 + z * (C5 + z * C6)))));
-  double hz = 0.5 * z, w = 1.0 - hz;
-  double cr = w + (((1.0 - w) - hz) + z * pc);
+  TS_SINCOS_KERNELS(double, x, fn, sr, cr)
+  const double magic = TS_SINCOS_MAGIC;
   // the quadrant m = n mod 4 (in doubles, so that the lanes vectorise without integer
   // conversions): sin x = sr, cr, -sr, -cr; cos x = cr, -sr, -cr, sr
   double h = fn * 0.25, rh = (h + magic) - magic;

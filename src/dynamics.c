@@ -1005,6 +1005,18 @@ static void run_part(const traj_part* P) {
                        P->tr->qd + k0 * n, P->tr->qdd + k0 * n);
 }
 
+#define TS_SHARE_MIN 256  // fewest samples a thread is given
+#define TS_THREAD_MAX 256
+
+// the threads to use for a request of n (0: one per online core), at most TS_THREAD_MAX
+static int thread_count(int n) {
+  if (n == 0) {
+    long nc = sysconf(_SC_NPROCESSORS_ONLN);
+    n = nc > 0 ? (int)(nc < TS_THREAD_MAX ? nc : TS_THREAD_MAX) : 1;
+  }
+  return n < TS_THREAD_MAX ? n : TS_THREAD_MAX;
+}
+
 // a worker's pool and its share number
 typedef struct pool_arg {
   struct ts_dyn_pool* p;
@@ -1048,11 +1060,7 @@ static void* pool_worker(void* arg) {
 
 ts_dyn_pool* ts_dyn_pool_create(const ts_model* m, int nthreads) {
   if (!m || m->n < 1 || m->n > TS_MAX_DOF || nthreads < 0) return NULL;
-  if (nthreads == 0) {
-    long nc = sysconf(_SC_NPROCESSORS_ONLN);
-    nthreads = nc > 0 ? (int)(nc < 256 ? nc : 256) : 1;
-  }
-  if (nthreads > 256) nthreads = 256;
+  nthreads = thread_count(nthreads);
   ts_dyn_pool* p = calloc(1, sizeof *p);
   if (!p) return NULL;
   p->n = m->n;
@@ -1088,10 +1096,10 @@ ts_status ts_dyn_pool_traj(ts_dyn_pool* p, const ts_model* m, ts_method method, 
   if (!p || !m || !tr || m->n != p->n || tr->ndof != m->n || method < 0 ||
       method >= TS_METHOD_COUNT)
     return TS_ERR_USAGE;
-  // contiguous blocks of whole lane groups, at least 256 samples each
+  // contiguous blocks of whole lane groups, at least TS_SHARE_MIN samples each
   size_t per = (tr->ns + (size_t)p->nthreads - 1) / (size_t)p->nthreads;
   per = (per + TS_LANES - 1) / TS_LANES * TS_LANES;
-  if (per < 256) per = 256;
+  if (per < TS_SHARE_MIN) per = TS_SHARE_MIN;
   size_t np = (tr->ns + per - 1) / per;
   if (np < 1) np = 1;
   for (size_t k = 0; k < np; k++) {
@@ -1135,12 +1143,9 @@ ts_status ts_dyn_traj_parallel(const ts_model* m, ts_method method, double* tau,
                                const ts_traj* tr, int nthreads) {
   if (!m || !tr || tr->ndof != m->n || method < 0 || method >= TS_METHOD_COUNT || nthreads < 0)
     return TS_ERR_USAGE;
-  if (nthreads == 0) {
-    long nc = sysconf(_SC_NPROCESSORS_ONLN);
-    nthreads = nc > 0 ? (int)(nc < 256 ? nc : 256) : 1;
-  }
-  // no more threads than shares of at least 256 samples: a short trajectory starts none
-  size_t shares = (tr->ns + 255) / 256;
+  // no more threads than shares of at least TS_SHARE_MIN samples: a short trajectory starts none
+  nthreads = thread_count(nthreads);
+  size_t shares = (tr->ns + TS_SHARE_MIN - 1) / TS_SHARE_MIN;
   if (shares < (size_t)nthreads) nthreads = shares > 1 ? (int)shares : 1;
   ts_dyn_pool* p = ts_dyn_pool_create(m, nthreads);
   if (!p) return TS_ERR_NOMEM;

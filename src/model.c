@@ -117,6 +117,36 @@ const char* ts_ext_frame_name(ts_ext_frame f) {
 
 const char* ts_joint_effort_unit(ts_joint_type t) { return t == TS_JOINT_PRISMATIC ? "N" : "N*m"; }
 
+// nominal material values (README "Link geometry" names the sources)
+static const struct {
+  const char* name;
+  double density, youngs_modulus;
+} k_materials[] = {
+    {"aluminium", 2700.0, 68.9e9},  // 6061-T6
+    {"steel", 7850.0, 210e9},       // structural steel, EN 1993-1-1 3.2.6
+    {"carbon", 1600.0, 130e9},      // standard-grade carbon/epoxy, unidirectional, 60 % fibre
+};
+
+const char* ts_material_name(ts_material mat) {
+  if (mat == TS_MAT_CUSTOM) return "custom";
+  if ((int)mat < 0 || (int)mat >= TS_MAT_CUSTOM) return NULL;
+  return k_materials[mat].name;
+}
+
+ts_material ts_material_parse(const char* name) {
+  for (int i = 0; name && i < TS_MAT_CUSTOM; i++) {
+    if (strcmp(name, k_materials[i].name) == 0) return (ts_material)i;
+  }
+  return TS_MAT_COUNT;
+}
+
+ts_status ts_material_props(ts_material mat, double* density, double* youngs_modulus) {
+  if ((int)mat < 0 || (int)mat >= TS_MAT_CUSTOM) return TS_ERR_USAGE;
+  if (density) *density = k_materials[mat].density;
+  if (youngs_modulus) *youngs_modulus = k_materials[mat].youngs_modulus;
+  return TS_OK;
+}
+
 //------------------------------------------------------------------------------------------------
 // Derivation
 //------------------------------------------------------------------------------------------------
@@ -223,6 +253,55 @@ static void body_add(double* mass, double h[3], double I_o[9], double m, const d
   *mass += m;
 }
 
+// the inverse of body_add for one body: (mass, h, I_o about the origin) -> mass, COM, inertia
+// about the COM (a massless body keeps its inertia about the origin, its COM at the origin)
+static void inertial_from_origin(ts_inertial* out, double mass, const double h[3],
+                                 const double I_o[9]) {
+  double c[3] = {0, 0, 0};
+  if (mass > 0) {
+    for (int k = 0; k < 3; k++) c[k] = h[k] / mass;
+  }
+  double Ic[9];
+  double cc = ts_v3_dot(c, c);
+  for (int i = 0; i < 3; i++) {
+    for (int k = 0; k < 3; k++) Ic[3 * i + k] = I_o[3 * i + k] + mass * c[i] * c[k];
+    Ic[4 * i] -= mass * cc;
+  }
+  out->mass = mass;
+  memcpy(out->com, c, sizeof c);
+  out->inertia[0] = Ic[0], out->inertia[1] = Ic[4], out->inertia[2] = Ic[8];
+  out->inertia[3] = Ic[1], out->inertia[4] = Ic[2], out->inertia[5] = Ic[5];
+}
+
+static const double k_pi = 3.14159265358979323846;
+
+// a hollow tube along the segment seg0 -> seg1 (see ts_tube in model.h): its inertial parameters
+// (link frame) and its bending stiffness E I
+static void tube_inertial(ts_inertial* out, double* EI, const ts_tube* t, const double seg0[3],
+                          const double seg1[3]) {
+  double u[3], e[3];
+  for (int k = 0; k < 3; k++) u[k] = seg1[k] - seg0[k];
+  double L = ts_v3_norm(u);
+  for (int k = 0; k < 3; k++) e[k] = u[k] / L;
+  double ro = 0.5 * t->outer_diameter, ri = ro - t->wall;
+  if (ri < 0) ri = 0;
+  double r2 = ro * ro + ri * ri;
+  double mass = t->density * k_pi * (ro * ro - ri * ri) * L;
+  double Ia = 0.5 * mass * r2;                   // about the tube's axis
+  double It = mass * (3.0 * r2 + L * L) / 12.0;  // across it, through the COM
+  // I = It 1 + (Ia - It) e e'
+  double d = Ia - It;
+  out->mass = mass;
+  for (int k = 0; k < 3; k++) out->com[k] = 0.5 * (seg0[k] + seg1[k]);
+  out->inertia[0] = It + d * e[0] * e[0];
+  out->inertia[1] = It + d * e[1] * e[1];
+  out->inertia[2] = It + d * e[2] * e[2];
+  out->inertia[3] = d * e[0] * e[1];
+  out->inertia[4] = d * e[0] * e[2];
+  out->inertia[5] = d * e[1] * e[2];
+  *EI = t->youngs_modulus * 0.25 * k_pi * (ro * ro * ro * ro - ri * ri * ri * ri);
+}
+
 // eigenvalues (ascending) of the symmetric inertia [ixx ixy ixz; ixy iyy iyz; ixz iyz izz] by
 // cyclic Jacobi rotations
 static void inertia_eig(double ev[3], const double in[6]) {
@@ -303,6 +382,33 @@ static ts_status check_joint(const ts_model* m, const ts_joint* j, char* err, si
   }
   if (!isnan(j->density) && !(j->density > 0 && isfinite(j->density))) {
     return fail(err, err_sz, m, j, "density must be positive");
+  }
+  if (j->shape == TS_SHAPE_TUBE) {
+    const ts_tube* t = &j->tube;
+    if (!(t->outer_diameter > 0 && isfinite(t->outer_diameter))) {
+      return fail(err, err_sz, m, j, "the tube's outer_diameter must be positive, got %g",
+                  t->outer_diameter);
+    }
+    if (!(t->wall > 0 && t->wall <= 0.5 * t->outer_diameter)) {
+      return fail(err, err_sz, m, j,
+                  "the tube's wall %g must be positive and at most half its outer_diameter %g",
+                  t->wall, t->outer_diameter);
+    }
+    if (!(t->density > 0 && isfinite(t->density)) ||
+        !(t->youngs_modulus > 0 && isfinite(t->youngs_modulus))) {
+      return fail(err, err_sz, m, j, "the tube's density and youngs_modulus must be positive");
+    }
+  }
+  if (j->n_add < 0 || j->n_add > TS_ADD_MAX) {
+    return fail(err, err_sz, m, j, "a link carries 0 to %d added bodies", TS_ADD_MAX);
+  }
+  for (int k = 0; k < j->n_add; k++) {
+    const ts_inertial* b = &j->add[k];
+    if (!(b->mass >= 0 && isfinite(b->mass)) || !all_finite(b->com, 3) ||
+        !all_finite(b->inertia, 6)) {
+      return fail(err, err_sz, m, j, "added body %d: its mass must be >= 0 and its values finite",
+                  k + 1);
+    }
   }
   if (!(j->viscous >= 0 && j->coulomb >= 0 && j->stiffness >= 0) || !all_finite(&j->viscous, 1) ||
       !all_finite(&j->coulomb, 1) || !all_finite(&j->stiffness, 1) || !isfinite(j->rest)) {
@@ -497,12 +603,19 @@ ts_status ts_model_update(ts_model* m, char* err, size_t err_sz) {
 
     // the link's own inertial parameters
     dv->link = j->link;
+    dv->tube_mass = 0, dv->bending = 0;
     if (j->shape != TS_SHAPE_NONE && !(dv->length > 1e-12)) {
       return fail(err, err_sz, m, j,
-                  "shape: %s needs a link segment of non-zero length (this one is 0)",
-                  j->shape == TS_SHAPE_ROD ? "rod" : "point");
+                  "%s: %s needs a link segment of non-zero length (this one is 0)",
+                  j->shape == TS_SHAPE_TUBE ? "tube" : "shape",
+                  j->shape == TS_SHAPE_ROD    ? "rod"
+                  : j->shape == TS_SHAPE_TUBE ? "a tube"
+                                              : "point");
     }
-    if (j->shape != TS_SHAPE_NONE) {
+    if (j->shape == TS_SHAPE_TUBE) {
+      tube_inertial(&dv->link, &dv->bending, &j->tube, dv->seg0, dv->seg1);
+      dv->tube_mass = dv->link.mass;
+    } else if (j->shape != TS_SHAPE_NONE) {
       if (!isnan(j->density)) dv->link.mass = j->density * dv->length;
       double L = dv->length, mass = dv->link.mass;
       memset(dv->link.inertia, 0, sizeof dv->link.inertia);
@@ -523,6 +636,16 @@ ts_status ts_model_update(ts_model* m, char* err, size_t err_sz) {
         dv->link.inertia[4] = -I0 * e[0] * e[2];
         dv->link.inertia[5] = -I0 * e[1] * e[2];
       }
+    }
+
+    // the bodies mounted on the link join it
+    if (j->n_add > 0) {
+      double lm = 0, lh[3] = {0, 0, 0}, lI[9] = {0};
+      body_add(&lm, lh, lI, dv->link.mass, dv->link.com, dv->link.inertia);
+      for (int k = 0; k < j->n_add; k++) {
+        body_add(&lm, lh, lI, j->add[k].mass, j->add[k].com, j->add[k].inertia);
+      }
+      inertial_from_origin(&dv->link, lm, lh, lI);
     }
 
     // effective body in the link frame: the link, the next joint's actuator, the payload

@@ -17,6 +17,8 @@ enum {
   F_ENVELOPE = 16,   // first index below the joint's envelope size
   F_NODENSITY = 32,  // ignored when the link has a density (link.mass)
   F_DENSITY = 64,    // only where the link has a density
+  F_TUBE = 128,      // only where the link is a tube
+  F_PAYLOAD = 256,   // payload.mass: its inertia scales with it
 };
 
 typedef struct field {
@@ -46,6 +48,8 @@ static const field k_joint_fields[] = {
     {"link.com", JOFF(link.com), 3, 0, -1, F_NOSHAPE},
     {"link.inertia", JOFF(link.inertia), 6, 0, -1, F_NOSHAPE},
     {"link.density", JOFF(density), 0, 0, -1, F_DENSITY},
+    {"outer_diameter", JOFF(tube.outer_diameter), 0, 0, -1, F_TUBE},
+    {"wall", JOFF(tube.wall), 0, 0, -1, F_TUBE},
     {"spring.stiffness", JOFF(stiffness), 0, 0, -1, 0},
     {"spring.rest", JOFF(rest), 0, 0, -1, F_ANGLE_REV},
     {"friction.viscous", JOFF(viscous), 0, 0, -1, 0},
@@ -62,7 +66,7 @@ static const field k_joint_fields[] = {
 
 static const field k_model_fields[] = {
     {"gravity", MOFF(gravity), 3, 0, -1, 0},
-    {"payload.mass", MOFF(payload.mass), 0, 0, -1, 0},
+    {"payload.mass", MOFF(payload.mass), 0, 0, -1, F_PAYLOAD},
     {"payload.com", MOFF(payload.com), 3, 0, -1, 0},
     {"payload.inertia", MOFF(payload.inertia), 6, 0, -1, 0},
     {"tool.xyz", MOFF(tool_xyz), 3, 0, -1, 0},
@@ -82,6 +86,14 @@ static ts_status failf(char* err, size_t err_sz, const char* fmt, ...) {
   }
   return TS_ERR_INPUT;
 }
+
+static const char k_rule_length[] =
+    "the link is given by mass, com and inertia: its COM moves along the segment with the "
+    "length and its inertia across the segment scales as the length squared";
+static const char k_rule_add[] = "the bodies mounted on the link (add) move along the segment";
+static const char k_rule_mass[] =
+    "the link is given by mass, com and inertia: its inertia scales with its mass";
+static const char k_rule_payload[] = "the payload's inertia scales with its mass";
 
 static const char* kin_name(ts_kin_type k) {
   return k == TS_KIN_DH ? "dh" : k == TS_KIN_MDH ? "mdh" : "origin";
@@ -219,7 +231,12 @@ static ts_status resolve_field(ts_path* p, const ts_model* m, const ts_joint* j,
       return failf(err, err_sz, "path '%s': the link of joint '%s' has no density (vary %s.mass)",
                    p->text, j->name, j->name);
     }
+    if ((hit->flags & F_TUBE) && j->shape != TS_SHAPE_TUBE) {
+      return failf(err, err_sz, "path '%s': the link of joint '%s' is not a tube", p->text,
+                   j->name);
+    }
   }
+  if (hit->flags & F_PAYLOAD) p->rule = k_rule_payload;
   (void)m;
   p->offset = hit->off + (size_t)(want >= 1 ? idx[0] : 0) * (hit->dim1 ? 2 : 1) * sizeof(double) +
               (size_t)(want == 2 ? idx[1] : 0) * sizeof(double);
@@ -297,6 +314,7 @@ ts_status ts_path_parse(ts_path* out, const ts_model* m, const char* path, char*
                    path, j->name, hint);
     }
     out->kind = TS_PATH_LENGTH;
+    out->rule = j->shape == TS_SHAPE_NONE ? k_rule_length : j->n_add > 0 ? k_rule_add : NULL;
     return TS_OK;
   }
   if (strcmp(tail, "mass") == 0) {
@@ -306,8 +324,15 @@ ts_status ts_path_parse(ts_path* out, const ts_model* m, const char* path, char*
                    "vary %s.link.density",
                    path, j->name, j->name);
     }
+    if (j->shape == TS_SHAPE_TUBE) {
+      return failf(err, err_sz,
+                   "path '%s': the link of joint '%s' is a tube, whose mass follows from its "
+                   "dimensions: vary %s.outer_diameter or %s.wall",
+                   path, j->name, j->name, j->name);
+    }
     out->kind = TS_PATH_MASS;
     out->offset = JOFF(link.mass);
+    out->rule = j->shape == TS_SHAPE_NONE ? k_rule_mass : NULL;
     return TS_OK;
   }
   // a numeric field of a drive-train part: PART.FIELD, the part given
@@ -364,8 +389,8 @@ ts_status ts_path_parse(ts_path* out, const ts_model* m, const char* path, char*
                                                             : "motor.rotor_inertia");
   }
   return resolve_field(out, m, j, k_joint_fields, COUNT(k_joint_fields), tail,
-                       "length, mass, gear.FIELD, bearing.FIELD, motor.FIELD, brake.FIELD, "
-                       "drive.FIELD",
+                       "length, mass, outer_diameter, wall, gear.FIELD, bearing.FIELD, "
+                       "motor.FIELD, brake.FIELD, drive.FIELD",
                        err, err_sz);
 }
 
@@ -389,6 +414,51 @@ double ts_path_get(const ts_model* m, const ts_path* p) {
   return *field_ptr((ts_model*)m, p);
 }
 
+// stretch a point by k along the unit vector e about the origin: c += (k - 1) (e.c) e
+static void stretch_point(double c[3], const double e[3], double k) {
+  double s = (k - 1.0) * (e[0] * c[0] + e[1] * c[1] + e[2] * c[2]);
+  for (int i = 0; i < 3; i++) c[i] += s * e[i];
+}
+
+// stretch a body's inertia about its COM by k along e (see path.h): S = tr(I)/2 1 - I,
+// S' = A S A with A = 1 + (k - 1) e e', I' = tr(S') 1 - S'
+static void stretch_inertia(double in[6], const double e[3], double k) {
+  double I[9] = {in[0], in[3], in[4], in[3], in[1], in[5], in[4], in[5], in[2]};
+  double tr = 0.5 * (in[0] + in[1] + in[2]), S[9], A[9], AS[9], Sp[9];
+  for (int i = 0; i < 9; i++) S[i] = -I[i];
+  for (int i = 0; i < 3; i++) S[4 * i] += tr;
+  for (int i = 0; i < 3; i++) {
+    for (int c = 0; c < 3; c++) A[3 * i + c] = (i == c) + (k - 1.0) * e[i] * e[c];
+  }
+  for (int i = 0; i < 3; i++) {
+    for (int c = 0; c < 3; c++) {
+      AS[3 * i + c] = A[3 * i] * S[c] + A[3 * i + 1] * S[3 + c] + A[3 * i + 2] * S[6 + c];
+    }
+  }
+  for (int i = 0; i < 3; i++) {
+    for (int c = 0; c < 3; c++) {
+      Sp[3 * i + c] = AS[3 * i] * A[c] + AS[3 * i + 1] * A[3 + c] + AS[3 * i + 2] * A[6 + c];
+    }
+  }
+  double t2 = Sp[0] + Sp[4] + Sp[8];
+  in[0] = t2 - Sp[0], in[1] = t2 - Sp[4], in[2] = t2 - Sp[8];
+  in[3] = -0.5 * (Sp[1] + Sp[3]), in[4] = -0.5 * (Sp[2] + Sp[6]), in[5] = -0.5 * (Sp[5] + Sp[7]);
+}
+
+// the length rule of path.h for joint i after its segment was scaled by k
+static void stretch_link(ts_joint* j, double k) {
+  const ts_joint_derived* dv = &j->dv;
+  if (!(dv->length > 0)) return;  // no derived segment (never updated): nothing to stretch along
+  double e[3];
+  for (int i = 0; i < 3; i++) e[i] = (dv->seg1[i] - dv->seg0[i]) / dv->length;
+  if (j->shape == TS_SHAPE_NONE) {
+    // the inertia about the COM stretches as the body does; the COM moves with the segment
+    stretch_point(j->link.com, e, k);
+    stretch_inertia(j->link.inertia, e, k);
+  }
+  for (int a = 0; a < j->n_add && a < TS_ADD_MAX; a++) stretch_point(j->add[a].com, e, k);
+}
+
 ts_status ts_path_set(ts_model* m, const ts_path* p, double v) {
   if (!isfinite(v)) return TS_ERR_INPUT;
   if (p->kind == TS_PATH_LENGTH) {
@@ -401,6 +471,26 @@ ts_status ts_path_set(ts_model* m, const ts_path* p, double v) {
     if (!(L0 > 0)) return v == 0 ? TS_OK : TS_ERR_INPUT;
     double s = v / L0;
     for (int i = 0; i < k; i++) *f[i] *= s;
+    stretch_link(&m->joints[p->joint], s);
+    return TS_OK;
+  }
+  if (p->kind == TS_PATH_MASS) {
+    ts_joint* j = &m->joints[p->joint];
+    double m0 = j->link.mass;
+    if (j->shape == TS_SHAPE_NONE && m0 > 0) {
+      double r = v / m0;
+      for (int i = 0; i < 6; i++) j->link.inertia[i] *= r;
+    }
+    j->link.mass = v;
+    return TS_OK;
+  }
+  if (p->kind == TS_PATH_MODEL_FIELD && p->offset == offsetof(ts_model, payload.mass)) {
+    double m0 = m->payload.mass;
+    if (m0 > 0) {
+      double r = v / m0;
+      for (int i = 0; i < 6; i++) m->payload.inertia[i] *= r;
+    }
+    m->payload.mass = v;
     return TS_OK;
   }
   *field_ptr(m, p) = v;

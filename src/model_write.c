@@ -256,8 +256,35 @@ static void put_link(wr* w, const ts_joint* j) {
     line_num(w, in, "mass", j->link.mass);
     line_vec(w, in, "com", j->link.com, 3);
     line_vec(w, in, "inertia", j->link.inertia, 6);
+  } else if (j->shape == TS_SHAPE_TUBE) {
+    const ts_tube* t = &j->tube;
+    put(w, "      tube:\n");
+    line_num(w, "        ", "outer_diameter", t->outer_diameter);
+    line_num(w, "        ", "wall", t->wall);
+    const char* mat = ts_material_name(t->material);
+    if (t->material == TS_MAT_CUSTOM) {
+      put(w, "        material:\n");
+      line_num(w, "          ", "density", t->density);
+      line_num(w, "          ", "youngs_modulus", t->youngs_modulus);
+    } else if (mat) {
+      put(w, "        material: ");
+      put(w, mat);
+      put(w, "\n");
+    } else {
+      bad(w);
+    }
   } else {
     bad(w);
+  }
+  if (j->n_add > 0) {
+    put(w, "      add:\n");
+    for (int k = 0; k < j->n_add && k < TS_ADD_MAX; k++) {
+      put(w, "        - mass: ");
+      put_num(w, j->add[k].mass);
+      put(w, "\n");
+      line_vec(w, "          ", "com", j->add[k].com, 3);
+      line_vec(w, "          ", "inertia", j->add[k].inertia, 6);
+    }
   }
 }
 

@@ -60,7 +60,11 @@ static const char* const k_joint_keys[] = {
     "actuator", "gear", "bearing", "motor", "brake",  "drive", "range", NULL};
 static const char* const k_dh_keys[] = {"a", "alpha", "d", "theta", NULL};
 static const char* const k_origin_keys[] = {"xyz", "rpy", NULL};
-static const char* const k_link_keys[] = {"mass", "com", "inertia", "shape", "density", NULL};
+static const char* const k_link_keys[] = {"mass",    "com",  "inertia", "shape",
+                                          "density", "tube", "add",     NULL};
+static const char* const k_tube_keys[] = {"outer_diameter", "wall", "material", NULL};
+static const char* const k_material_keys[] = {"density", "youngs_modulus", NULL};
+static const char* const k_add_keys[] = {"mass", "com", "inertia", NULL};
 static const char* const k_spring_keys[] = {"stiffness", "rest", NULL};
 static const char* const k_friction_keys[] = {"viscous", "coulomb", NULL};
 static const char* const k_act_keys[] = {"peak",       "continuous", "max_speed",
@@ -157,16 +161,116 @@ static int parse_kinematics(ts_yld* L, const ts_yn* jn, const char* jw, ts_joint
   return 0;
 }
 
+// tube: {outer_diameter, wall, material: NAME | {density, youngs_modulus}}
+static int parse_tube(ts_yld* L, const ts_yn* v, const char* where, ts_tube* t) {
+  if (ts_yd_check_map(L, v, where, where, k_tube_keys)) return -1;
+  static const char* const req[] = {"outer_diameter", "wall", "material"};
+  for (int k = 0; k < 3; k++) {
+    if (!ts_yd_map_get(v, req[k])) return ts_yd_fail(L, v, "%s: '%s' is missing", where, req[k]);
+  }
+  const ts_yn* n = NULL;
+  if (ts_yd_opt_num(L, v, where, "outer_diameter", &t->outer_diameter, &n) < 0) return -1;
+  if (check_min(L, n, where, "outer_diameter", t->outer_diameter, 1)) return -1;
+  if (ts_yd_opt_num(L, v, where, "wall", &t->wall, &n) < 0) return -1;
+  if (check_min(L, n, where, "wall", t->wall, 1)) return -1;
+  if (!(t->wall <= 0.5 * t->outer_diameter)) {
+    return ts_yd_fail(L, n, "%s.wall %g is more than half the outer_diameter %g", where, t->wall,
+                      t->outer_diameter);
+  }
+  const ts_yn* mat = ts_yd_map_get(v, "material");
+  char p[200];
+  ts_yd_join(p, sizeof p, where, "material");
+  if (mat->kind == TS_YN_MAP) {
+    if (ts_yd_check_map(L, mat, p, p, k_material_keys)) return -1;
+    for (int k = 0; k < 2; k++) {
+      if (!ts_yd_map_get(mat, k_material_keys[k])) {
+        return ts_yd_fail(L, mat, "%s: '%s' is missing", p, k_material_keys[k]);
+      }
+    }
+    t->material = TS_MAT_CUSTOM;
+    if (ts_yd_opt_num(L, mat, p, "density", &t->density, &n) < 0) return -1;
+    if (check_min(L, n, p, "density", t->density, 1)) return -1;
+    if (ts_yd_opt_num(L, mat, p, "youngs_modulus", &t->youngs_modulus, &n) < 0) return -1;
+    if (check_min(L, n, p, "youngs_modulus", t->youngs_modulus, 1)) return -1;
+    return 0;
+  }
+  const char* name = NULL;
+  if (ts_yd_text(L, mat, p, &name)) return -1;
+  t->material = ts_material_parse(name);
+  if (t->material == TS_MAT_COUNT) {
+    char b[64];
+    ts_yd_clip(b, sizeof b, name, strlen(name));
+    return ts_yd_fail(L, mat,
+                      "%s: unknown material '%s' (aluminium, steel, carbon, or "
+                      "{density: KG_PER_M3, youngs_modulus: PA})",
+                      p, b);
+  }
+  (void)ts_material_props(t->material, &t->density, &t->youngs_modulus);
+  return 0;
+}
+
+// add: [{mass, com, inertia}, ...], bodies mounted on the link (link frame)
+static int parse_add(ts_yld* L, const ts_yn* v, const char* where, const char* owner, ts_joint* j) {
+  if (v->kind != TS_YN_SEQ) {
+    char kb[96];
+    return ts_yd_fail(L, v, "%s must be a list of {mass, com, inertia}, got %s", where,
+                      ts_yd_kind_name(kb, sizeof kb, v));
+  }
+  if (v->n > TS_ADD_MAX) {
+    return ts_yd_fail(L, v->kids[TS_ADD_MAX], "%s: at most %d bodies per link", where, TS_ADD_MAX);
+  }
+  for (int k = 0; k < v->n; k++) {
+    const ts_yn* b = v->kids[k];
+    char p[200];
+    snprintf(p, sizeof p, "%s[%d]", where, k);
+    if (ts_yd_check_map(L, b, p, p, k_add_keys)) return -1;
+    ts_inertial* in = &j->add[k];
+    memset(in, 0, sizeof *in);
+    const ts_yn* n = NULL;
+    if (!ts_yd_map_get(b, "mass")) return ts_yd_fail(L, b, "%s: 'mass' is missing", p);
+    if (ts_yd_opt_num(L, b, p, "mass", &in->mass, &n) < 0) return -1;
+    if (check_min(L, n, p, "mass", in->mass, 0)) return -1;
+    if (ts_yd_opt_vec(L, b, p, "com", 3, in->com, 0) < 0) return -1;
+    const ts_yn* inn = ts_yd_map_get(b, "inertia");
+    if (inn) {
+      char q[220];
+      ts_yd_join(q, sizeof q, p, "inertia");
+      if (ts_yd_vec(L, inn, q, 6, in->inertia, 0)) return -1;
+      if (check_inertia(L, inn, q, owner, in->inertia, in->mass)) return -1;
+    }
+  }
+  j->n_add = v->n;
+  return 0;
+}
+
 static int parse_link(ts_yld* L, const ts_yn* v, const char* where, const char* owner,
                       ts_joint* j) {
   if (ts_yd_check_map(L, v, where, where, k_link_keys)) return -1;
-  ts_yn *kmass = NULL, *kcom = NULL, *kin = NULL, *kshape = NULL, *kdens = NULL;
+  ts_yn *kmass = NULL, *kcom = NULL, *kin = NULL, *kshape = NULL, *kdens = NULL, *ktube = NULL;
   const ts_yn* mass = ts_yd_map_get2(v, "mass", &kmass);
   const ts_yn* com = ts_yd_map_get2(v, "com", &kcom);
   const ts_yn* inertia = ts_yd_map_get2(v, "inertia", &kin);
   const ts_yn* shape = ts_yd_map_get2(v, "shape", &kshape);
   const ts_yn* dens = ts_yd_map_get2(v, "density", &kdens);
+  const ts_yn* tube = ts_yd_map_get2(v, "tube", &ktube);
+  const ts_yn* add = ts_yd_map_get(v, "add");
   char p[160];
+  if (add) {
+    ts_yd_join(p, sizeof p, where, "add");
+    if (parse_add(L, add, p, owner, j)) return -1;
+  }
+  if (tube) {
+    if (mass || com || inertia || shape || dens) {
+      return ts_yd_fail(L, ktube,
+                        "%s: a tube gives the link's mass, com and inertia (mount other bodies "
+                        "with 'add', not 'mass', 'com', 'inertia', 'shape' or 'density')",
+                        where);
+    }
+    ts_yd_join(p, sizeof p, where, "tube");
+    if (parse_tube(L, tube, p, &j->tube)) return -1;
+    j->shape = TS_SHAPE_TUBE;
+    return 0;
+  }
   if (mass) {
     ts_yd_join(p, sizeof p, where, "mass");
     if (ts_yd_num(L, mass, p, &j->link.mass)) return -1;

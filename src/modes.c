@@ -1,6 +1,8 @@
 // torquesize: natural frequencies about a pose (see modes.h).
 #include "torquesize/modes.h"
 
+#include "torquesize/stiffness.h"
+
 #include <lapacke.h>
 #include <math.h>
 #include <string.h>
@@ -26,13 +28,7 @@ void ts_modes_stiffness(const ts_model* m, ts_dyn_ws* w, double* K, const double
       K[i * n + k] = K[k * n + i] = a;
     }
   }
-  for (int i = 0; i < n; i++) {
-    const ts_joint* j = &m->joints[i];
-    double kg = j->train.gear.type != TS_GEAR_NONE && !isnan(j->train.gear.stiffness)
-                    ? j->train.gear.stiffness
-                    : 0.0;
-    K[i * n + i] += kg + j->stiffness;
-  }
+  for (int i = 0; i < n; i++) K[i * n + i] += ts_stiff_joint(m, i);
 }
 
 ts_status ts_modes(const ts_model* m, ts_dyn_ws* w, double* w2, double* shapes, double* work,

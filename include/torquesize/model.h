@@ -21,6 +21,7 @@ extern "C" {
 #define TS_NAME_MAX 64      // bytes of a joint or model name, including the terminating NUL
 #define TS_ENVELOPE_MAX 32  // points of a torque-speed envelope
 #define TS_MAX_DOF 64       // joints in one chain
+#define TS_ADD_MAX 8        // bodies mounted on one link (`add:`)
 
 //------------------------------------------------------------------------------------------------
 // Enumerations
@@ -45,6 +46,7 @@ typedef enum ts_shape {
   TS_SHAPE_NONE,   // mass, com and inertia given explicitly
   TS_SHAPE_ROD,    // uniform slender rod along the link segment: COM mid-segment, m L^2/12
   TS_SHAPE_POINT,  // point mass at the distal end of the segment, zero inertia
+  TS_SHAPE_TUBE,   // hollow tube along the segment (ts_tube): mass, COM and inertia follow
   TS_SHAPE_COUNT
 } ts_shape;
 
@@ -55,9 +57,32 @@ typedef enum ts_ext_frame {
   TS_EXT_COUNT
 } ts_ext_frame;
 
+// The material of a tube link: a named one (nominal values, see ts_material_props) or given.
+typedef enum ts_material {
+  TS_MAT_ALUMINIUM,  // 6061-T6: 2700 kg/m^3, 68.9 GPa
+  TS_MAT_STEEL,      // structural steel: 7850 kg/m^3, 210 GPa
+  TS_MAT_CARBON,     // standard-grade carbon/epoxy, fibres along the axis: 1600 kg/m^3, 130 GPa
+  TS_MAT_CUSTOM,     // {density, youngs_modulus} given
+  TS_MAT_COUNT
+} ts_material;
+
 //------------------------------------------------------------------------------------------------
 // Plain data
 //------------------------------------------------------------------------------------------------
+
+// A link made as a hollow circular tube along its segment (SPEC.md "Design studies that stay
+// physical"): link: {tube: {outer_diameter: 0.08, wall: 0.004, material: aluminium}}.
+// With outer radius ro = D/2 and inner radius ri = ro - wall, over the segment's length L:
+//   mass m = rho pi (ro^2 - ri^2) L, COM at the segment's midpoint,
+//   about the COM: m (ro^2 + ri^2) / 2 about the segment, m (3 (ro^2 + ri^2) + L^2) / 12 across,
+//   bending stiffness E I with the second moment of area I = pi (ro^4 - ri^4) / 4.
+typedef struct ts_tube {
+  double outer_diameter;  // D (m), > 0
+  double wall;            // wall thickness (m), 0 < wall <= D / 2 (D / 2: a solid bar)
+  ts_material material;
+  double density;         // rho (kg/m^3), from the material
+  double youngs_modulus;  // E (Pa), from the material
+} ts_tube;
 
 // A rigid body's inertial parameters.
 typedef struct ts_inertial {
@@ -94,7 +119,10 @@ typedef struct ts_joint_derived {
   double Y_R[9], Y_p[3];    // joint frame F_i -> link frame L_i
   double seg0[3], seg1[3];  // link segment endpoints (m), link frame, at q = 0
   double length;            // |seg1 - seg0| (m)
-  ts_inertial link;         // the link's own inertial parameters after shape/density (link frame)
+  ts_inertial link;         // the link's inertial parameters after shape, density and tube, with
+                            // the bodies mounted on it (`add`), about their joint COM (link frame)
+  double tube_mass;         // the tube's own mass (kg), 0 without a tube
+  double bending;           // the tube's bending stiffness E I (N m^2), 0 without a tube
   // effective rigid body moved by this joint, in the joint frame F_i: the link, the actuator
   // masses it carries and, for the last joint, the payload
   double mass;    // kg
@@ -106,15 +134,18 @@ typedef struct ts_joint {
   char name[TS_NAME_MAX];  // unique: letters, digits, '_' and '-'
   ts_joint_type type;
   ts_kin_type kin;
-  double a, alpha, d, theta;  // dh / mdh parameters (m, rad)
-  double xyz[3], rpy[3];      // origin kinematics (m, rad)
-  double axis[3];             // origin kinematics: joint axis (normalised on use; not zero)
-  ts_inertial link;           // link inertial parameters as given (ignored parts: see shape)
-  ts_shape shape;             // with a shape, com and inertia come from the segment
-  double density;             // kg/m; with a shape, mass = density * length; NAN when absent
-  double stiffness, rest;     // joint spring k (N m/rad or N/m) and rest position q_rest
-  double viscous, coulomb;    // friction b (N m s/rad or N s/m) and tc (N m or N), joint side
-  ts_actuator act;            // the lumped actuator; where a gear, motor or brake is given its
+  double a, alpha, d, theta;    // dh / mdh parameters (m, rad)
+  double xyz[3], rpy[3];        // origin kinematics (m, rad)
+  double axis[3];               // origin kinematics: joint axis (normalised on use; not zero)
+  ts_inertial link;             // link inertial parameters as given (ignored parts: see shape)
+  ts_shape shape;               // with a shape, com and inertia come from the segment
+  double density;               // kg/m; with a shape, mass = density * length; NAN when absent
+  ts_tube tube;                 // shape TS_SHAPE_TUBE: the tube's dimensions and material
+  int n_add;                    // bodies mounted on the link (`add:`), 0 .. TS_ADD_MAX
+  ts_inertial add[TS_ADD_MAX];  // (n_add) each in the link frame, like the link itself
+  double stiffness, rest;       // joint spring k (N m/rad or N/m) and rest position q_rest
+  double viscous, coulomb;      // friction b (N m s/rad or N s/m) and tc (N m or N), joint side
+  ts_actuator act;              // the lumped actuator; where a gear, motor or brake is given its
                     // gear_ratio, rotor_inertia (motor + gear input + brake) and efficiency
                     // are derived from them by ts_model_update()
   ts_drivetrain train;  // bearing, gear, brake, motor and drive (drivetrain.h); parts optional
@@ -242,6 +273,14 @@ TS_API double ts_joint_carried_mass(const ts_joint* j);
 
 // "base" / "tool"; NULL for an out-of-range value.
 TS_API const char* ts_ext_frame_name(ts_ext_frame f);
+
+// "aluminium", "steel", "carbon", "custom"; NULL out of range.
+TS_API const char* ts_material_name(ts_material mat);
+// TS_MAT_COUNT for an unknown name (custom is not a name: it is given by its values).
+TS_API ts_material ts_material_parse(const char* name);
+// The nominal density (kg/m^3) and Young's modulus (Pa) of a named material; TS_ERR_USAGE for
+// TS_MAT_CUSTOM or out of range. Sources in README.md ("Link geometry").
+TS_API ts_status ts_material_props(ts_material mat, double* density, double* youngs_modulus);
 
 // Unit of a joint's effort: "N*m" (revolute) or "N" (prismatic).
 TS_API const char* ts_joint_effort_unit(ts_joint_type t);

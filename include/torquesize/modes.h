@@ -2,8 +2,9 @@
 //
 // Small motions dq about a pose q at rest obey M(q) ddq + K dq = 0, with
 //   K = diag(k_i) + dG/dq(q),
-// k_i the joint's stiffness: its gear's torsional stiffness (the motor side held still, as a
-// position-controlled drive holds it) in series with nothing else, plus its spring's stiffness;
+// k_i the joint's stiffness (ts_stiff_joint, stiffness.h): its gear's torsional stiffness (the
+// motor side held still, as a position-controlled drive holds it) in series with the bending of
+// a tube link it moves, plus its spring's stiffness;
 // dG/dq the gravity stiffness (by central differences of G). The modes solve the symmetric
 // generalized eigenproblem K v = w^2 M v (LAPACKE dsygv). A joint without stiffness and without
 // gravity stiffness gives a mode of frequency 0 (it moves freely); a negative w^2 is a pose that

@@ -5,8 +5,11 @@
 //
 //   <joint>.length       the length of the joint's link segment (m), see below
 //   <joint>.mass         the link's mass (kg); an error for a link with a density (vary
-//                        <joint>.link.density instead: then the mass follows the length)
-//   payload.mass         (a model field like any other)
+//                        <joint>.link.density instead: then the mass follows the length) or a
+//                        tube (vary its dimensions)
+//   <joint>.outer_diameter  <joint>.wall   a tube link's dimensions (m): mass, COM, inertia and
+//                        bending stiffness follow
+//   payload.mass         the payload's mass; its inertia scales with it (below)
 //   <joint>.dh.a  <joint>.dh.alpha  <joint>.dh.d  <joint>.dh.theta    (dh joints; mdh.* likewise)
 //   <joint>.origin.xyz[k]  <joint>.origin.rpy[k]  <joint>.axis[k]     (origin joints)
 //   <joint>.link.mass  <joint>.link.com[k]  <joint>.link.inertia[k]  <joint>.link.density
@@ -28,6 +31,20 @@
 // length (PUMA 560 j1: dh a = d = 0) has no direction to scale: its length path is refused, vary
 // its dh.a or dh.d. The length of an mdh/origin joint followed by a dh joint is refused too (that
 // segment is zero by definition).
+//
+// Scaling rules (SPEC.md "Design studies that stay physical"), applied by ts_path_set() and so by
+// the optimiser, the sweep and montecarlo alike; ts_path.rule names the rule where one applies:
+//   - <joint>.length of a link given by mass, com and inertia (no shape): the link is stretched
+//     along its segment about the link frame's origin (an end of the segment) by k = L / L0: the
+//     COM's component along the segment scales by k, and with the second moment
+//     S = tr(I)/2 1 - I, S' = A S A (A = 1 + (k - 1) e e', e along the segment), I' = tr(S') 1 -
+//     S': the inertia across the segment grows as L^2 (a rod's m L^2/12 becomes m (kL)^2/12), about
+//     it it stays. Bodies mounted with `add` move along the segment the same way (their own
+//     inertia stays), whatever the link's form.
+//   - <joint>.mass of a link given by mass, com and inertia: the inertia scales by m / m0 (the
+//     same shape in a denser material); the COM stays. A link of mass 0 keeps its inertia.
+//   - payload.mass: the payload's inertia scales by m / m0 likewise (0 kg: no inertia).
+// The raw fields (<joint>.link.mass, payload.inertia[k], ...) set only themselves.
 //
 // Setting changes the as-given fields only; call ts_model_update() after the last set (it does
 // not allocate), or use ts_model_set_path(), which does.
@@ -59,10 +76,11 @@ typedef enum ts_path_kind {
 typedef struct ts_path {
   char text[TS_PATH_MAX];  // the path as given
   ts_path_kind kind;
-  int joint;      // joint index, -1 for a model field
-  size_t offset;  // *_FIELD: byte offset of the double in ts_joint or ts_model
-  int angle;      // 1 when the value is an angle (rad): YAML may give "NUMBER deg"
-  int gear;       // 1 for actuator.gear_ratio (setting it marks the ratio as given)
+  int joint;         // joint index, -1 for a model field
+  size_t offset;     // *_FIELD: byte offset of the double in ts_joint or ts_model
+  int angle;         // 1 when the value is an angle (rad): YAML may give "NUMBER deg"
+  int gear;          // 1 for actuator.gear_ratio (setting it marks the ratio as given)
+  const char* rule;  // the scaling rule setting it applies (static text, see above), or NULL
 } ts_path;
 
 // Resolve path against m. TS_ERR_INPUT for an unknown path or one the model cannot vary, with a

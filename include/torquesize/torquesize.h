@@ -8,6 +8,7 @@
 #include "torquesize/model.h"
 #include "torquesize/forward.h"
 #include "torquesize/modes.h"
+#include "torquesize/stiffness.h"
 #include "torquesize/simulate.h"
 #include "torquesize/stop.h"
 #include "torquesize/optimize.h"

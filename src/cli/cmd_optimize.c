@@ -281,6 +281,12 @@ int ts_cmd_optimize(int argc, char** argv) {
     goto done;
   }
   if (!isnan(o.margin)) d->margin = o.margin;
+  for (int i = 0; i < d->nvar; i++) {
+    if (d->var[i].path.rule) {
+      fprintf(stderr, "%s:%d:%d: warning: %s: %s\n", d->source, d->var[i].line, d->var[i].col,
+              d->var[i].path.text, d->var[i].path.rule);
+    }
+  }
   ts_traj_scale_speed(tr, o.speed);
   ts_opt_settings s = ts_opt_default_settings();
   s.method = o.method;

@@ -290,6 +290,10 @@ int ts_cmd_sweep(int argc, char** argv) {
       rc = TS_EXIT_INPUT;
       goto done;
     }
+    if (axes[naxes - 1].path.rule) {
+      fprintf(stderr, "torquesize: warning: --vary %s: %s\n", axes[naxes - 1].path.text,
+              axes[naxes - 1].path.rule);
+    }
   }
   if (speed_vary && ts_sweep_speed_parse(&axes[naxes++], speed_vary, err, sizeof err) != TS_OK) {
     ts_cli_error("%s", err);

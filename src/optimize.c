@@ -8,6 +8,7 @@
 
 #include "torquesize/modes.h"
 #include "torquesize/sizing.h"
+#include "torquesize/stiffness.h"
 #include "yaml_doc.h"
 
 static const char* const k_objective_names[TS_OBJ_COUNT] = {"min_peak_utilization", "min_mass",
@@ -66,7 +67,8 @@ static ts_status apply_design(ts_model* dst, const ts_model* base, const ts_desi
 static const char* const k_top_keys[] = {"variables", "objective",       "constraints", "algorithm",
                                          "starts",    "max_evaluations", NULL};
 static const char* const k_var_keys[] = {"path", "min", "max", NULL};
-static const char* const k_con_keys[] = {"margin", "reach_min", "mass_max", "frequency_min", NULL};
+static const char* const k_con_keys[] = {"margin",        "reach_min",      "mass_max",
+                                         "frequency_min", "deflection_max", NULL};
 
 // the message of a ts_model_update() failure without its "FILE:LINE:COL: error: " head
 static const char* model_msg(const char* err) {
@@ -302,6 +304,12 @@ static int parse_design(ts_yld* L, const ts_yn* root, const ts_model* m, ts_desi
       return ts_yd_fail(L, node, "constraints.frequency_min must be positive (Hz), got %g",
                         d->frequency_min);
     }
+    rc = ts_yd_opt_num(L, cn, "constraints", "deflection_max", &d->deflection_max, &node);
+    if (rc < 0) return -1;
+    if (rc == 1 && !(d->deflection_max > 0)) {
+      return ts_yd_fail(L, node, "constraints.deflection_max must be positive (m), got %g",
+                        d->deflection_max);
+    }
   }
 
   if (check_bounds(L, m, d, vn)) return -1;
@@ -365,6 +373,7 @@ ts_status ts_design_load_string(ts_design** out, const char* text, size_t len, c
   d->reach_min = NAN;
   d->mass_max = NAN;
   d->frequency_min = NAN;
+  d->deflection_max = NAN;
   d->starts = 1;
   d->max_evaluations = 2000;
   design_ctx ctx = {m, d};
@@ -405,7 +414,7 @@ void ts_design_destroy(ts_design* d) {
 
 #define BIG 1e10  // objective and constraint values of a design the model refuses
 
-enum { CON_REACH = -1, CON_MASS = -2, CON_FREQ = -3 };
+enum { CON_REACH = -1, CON_MASS = -2, CON_FREQ = -3, CON_DEFL = -4 };
 
 // what constraint k is: a joint's limit, or reach_min / mass_max
 typedef struct con_def {
@@ -428,6 +437,8 @@ struct ts_opt {
   double* mwork;  // (4 n^2) ts_modes() for frequency_min, else NULL
   double w2[TS_MAX_DOF];
   double fmin;  // Hz, the lowest natural frequency of the last evaluation
+  int defl;     // 1 when deflection_max is a constraint
+  double dmax;  // m, the largest static deflection of the tool in the last evaluation
 
   int nv;           // design variables
   int nu;           // NLopt variables: nv, plus t for the epigraph
@@ -498,6 +509,8 @@ static void con_name(char* out, size_t sz, const ts_model* m, const con_def* c) 
     snprintf(out, sz, "mass_max");
   } else if (c->joint == CON_FREQ) {
     snprintf(out, sz, "frequency_min");
+  } else if (c->joint == CON_DEFL) {
+    snprintf(out, sz, "deflection_max");
   } else {
     snprintf(out, sz, "%s.%s", m->joints[c->joint].name, ts_limit_name((ts_limit)c->limit));
   }
@@ -532,6 +545,13 @@ static int eval_design(ts_opt* o, const double* x, double* fnat, double* G, ts_o
     for (size_t k = 0; ok && o->mwork && k < tr->ns; k++) {
       int got = ts_modes(w, o->ws, o->w2, NULL, o->mwork, tr->q + k * n) == TS_OK;
       o->fmin = fmin(o->fmin, got ? ts_modes_frequency(o->w2, w->n, 0, NULL) : 0.0);
+    }
+    // the largest static deflection of the tool over the poses
+    o->dmax = 0;
+    for (size_t k = 0; ok && o->defl && k < tr->ns; k++) {
+      ts_deflection dfl;
+      ts_stiff_deflection(w, o->ws, tr->q + k * n, &dfl);
+      o->dmax = fmax(o->dmax, dfl.norm);
     }
     for (int i = 0; ok && i < w->n; i++) ok = isfinite(o->jm[i].peak) && isfinite(o->jm[i].rms);
     if (!ok && err && err_sz) snprintf(err, err_sz, "a torque is not a finite number");
@@ -578,6 +598,9 @@ static int eval_design(ts_opt* o, const double* x, double* fnat, double* G, ts_o
     } else if (c->joint == CON_FREQ) {
       value = o->fmin, limit = bound = d->frequency_min, lower = 1;
       excess = bound - value;
+    } else if (c->joint == CON_DEFL) {
+      value = o->dmax, limit = bound = d->deflection_max;
+      excess = value - bound;
     } else {
       const ts_joint_metrics* jm = &o->jm[c->joint];
       const ts_actuator* a = &w->joints[c->joint].act;
@@ -750,7 +773,7 @@ ts_status ts_opt_create(ts_opt** out, const ts_model* m, const ts_traj* tr, cons
     ts_opt_destroy(o);
     return st;
   }
-  if (!ALLOC(o->def, m->n * TS_LIMIT_COUNT + 3) || !ALLOC(o->peak_joint, m->n) ||
+  if (!ALLOC(o->def, m->n * TS_LIMIT_COUNT + 4) || !ALLOC(o->peak_joint, m->n) ||
       !ALLOC(o->util, m->n)) {
     goto nomem;
   }
@@ -765,6 +788,10 @@ ts_status ts_opt_create(ts_opt** out, const ts_model* m, const ts_traj* tr, cons
   if (!isnan(d->frequency_min)) {
     o->def[o->ncon++] = (con_def){CON_FREQ, 0};
     if (!ALLOC(o->mwork, 4 * m->n * m->n)) goto nomem;
+  }
+  if (!isnan(d->deflection_max)) {
+    o->def[o->ncon++] = (con_def){CON_DEFL, 0};
+    o->defl = 1;
   }
   // the epigraph's constraints exist only with the epigraph; util[] is filled either way
   o->ng = o->ncon + (o->epi ? o->nepi : 0);

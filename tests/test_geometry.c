@@ -459,6 +459,75 @@ static void write_round_trip(void** state) {
   ts_model_destroy(m);
 }
 
+// a mass-minimisation of the tube arm with only frequency_min: it stops where the lowest natural
+// frequency over the cycle meets the bound, and says that constraint binds; with deflection_max
+// as well, the static deflection meets its bound too (both checked by modes and stiffness anew)
+static void min_mass_stops_at_stiffness(void** state) {
+  (void)state;
+  char path[512], err[1024];
+  snprintf(path, sizeof path, "%s/data/planar2r_tube.yaml", TS_SOURCE_DIR);
+  ts_model* m = NULL;
+  if (ts_model_load(&m, path, err, sizeof err) != TS_OK) fail_msg("%s", err);
+  snprintf(path, sizeof path, "%s/trajectories/planar2r_pick_place_200hz.csv", TS_SOURCE_DIR);
+  ts_traj* tr = NULL;
+  if (ts_traj_load(&tr, path, m, err, sizeof err) != TS_OK) fail_msg("%s", err);
+  for (int with_defl = 0; with_defl < 2; with_defl++) {
+    char text[1024];
+    snprintf(text, sizeof text,
+             "variables:\n"
+             "  - {path: shoulder.outer_diameter, min: 0.03, max: 0.12}\n"
+             "  - {path: shoulder.wall, min: 0.0015, max: 0.008}\n"
+             "  - {path: elbow.outer_diameter, min: 0.03, max: 0.10}\n"
+             "  - {path: elbow.wall, min: 0.0015, max: 0.006}\n"
+             "objective: min_mass\n"
+             "constraints: {margin: 0.1, frequency_min: 9%s}\n"
+             "starts: 2\nmax_evaluations: 600\n",
+             with_defl ? ", deflection_max: 0.0025" : "");
+    ts_design* d = NULL;
+    if (ts_design_load_string(&d, text, strlen(text), "design.yaml", m, err, sizeof err) != TS_OK) {
+      fail_msg("%s", err);
+    }
+    ts_opt* o = NULL;
+    if (ts_opt_create(&o, m, tr, d, NULL, err, sizeof err) != TS_OK) fail_msg("%s", err);
+    ts_opt_result r;
+    assert_int_equal(ts_opt_run(o, &r), TS_OK);
+    assert_true(r.feasible);
+    int found = 0;
+    for (int k = 0; k < r.ncon; k++) {
+      const ts_opt_constraint* c = &r.con[k];
+      if (strcmp(c->name, "frequency_min") == 0 || strcmp(c->name, "deflection_max") == 0) {
+        found++;
+        if (!c->binding) fail_msg("%s does not bind: %g vs %g", c->name, c->value, c->bound);
+        assert_close(c->value, c->bound, 1e-3);
+      } else if (c->binding) {
+        fail_msg("%s binds too", c->name);
+      }
+    }
+    assert_int_equal(found, 1 + with_defl);
+    // the walls at their lower bound: thin walls are lightest for a given bending stiffness
+    assert_close(r.x[1], 0.0015, 1e-6);
+    assert_close(r.x[3], 0.0015, 1e-6);
+    assert_true(r.objective < 0.5 * r.start_objective);
+    // the optimum's lowest frequency over the cycle, from the modes anew
+    ts_dyn_ws* w = ts_dyn_ws_create(r.model);
+    double f1 = INFINITY, dmax = 0, w2[2], work[16];
+    for (size_t k = 0; k < tr->ns; k++) {
+      assert_int_equal(ts_modes(r.model, w, w2, NULL, work, tr->q + 2 * k), TS_OK);
+      f1 = fmin(f1, ts_modes_frequency(w2, 2, 0, NULL));
+      ts_deflection dfl;
+      ts_stiff_deflection(r.model, w, tr->q + 2 * k, &dfl);
+      dmax = fmax(dmax, dfl.norm);
+    }
+    assert_close(f1, 9.0, 1e-3);
+    if (with_defl) assert_close(dmax, 0.0025, 1e-3);
+    ts_dyn_ws_destroy(w);
+    ts_opt_destroy(o);
+    ts_design_destroy(d);
+  }
+  ts_traj_destroy(tr);
+  ts_model_destroy(m);
+}
+
 static const struct CMUnitTest tests[] = {
     cmocka_unit_test(tube_mass_and_inertia),
     cmocka_unit_test(tube_solid_bar_and_custom_material),
@@ -472,6 +541,7 @@ static const struct CMUnitTest tests[] = {
     cmocka_unit_test(tube_paths),
     cmocka_unit_test(broken_geometry),
     cmocka_unit_test(write_round_trip),
+    cmocka_unit_test(min_mass_stops_at_stiffness),
 };
 
 TS_TEST_MAIN(tests)

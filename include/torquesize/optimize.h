@@ -11,6 +11,8 @@
 //              mass(x)  <= mass_max          sum of link masses (kg), when given
 //              f1(x)    >= frequency_min     lowest natural frequency over the trajectory's poses
 //                                            (Hz, ts_modes(); free and unstable count as 0)
+//              d(x)     <= deflection_max    largest static deflection of the tool point over
+//                                            the trajectory's poses (m, ts_stiff_deflection())
 //              min_i <= x_i <= max_i
 //
 // Smoothness. A peak is a maximum over the samples (and min_peak_utilization a maximum over the
@@ -110,7 +112,8 @@ typedef struct ts_opt_var {
 //   variables:
 //     - {path: shoulder.length, min: 0.3, max: 1.2}
 //   objective: min_peak_utilization   # default
-//   constraints: {margin: 0.1, reach_min: 1.2, mass_max: 10, frequency_min: 5}   # each optional
+//   constraints: {margin: 0.1, reach_min: 1.2, mass_max: 10, frequency_min: 5,
+//                 deflection_max: 0.001}   # each optional
 //   algorithm: cobyla                 # default
 //   starts: 8                         # default 1
 //   max_evaluations: 2000             # default 2000
@@ -122,6 +125,7 @@ typedef struct ts_design {
   double reach_min;      // m; NAN when absent
   double mass_max;       // kg; NAN when absent
   double frequency_min;  // Hz; NAN when absent
+  double deflection_max;  // m; NAN when absent
   ts_opt_algorithm algorithm;
   int starts;           // >= 1
   int max_evaluations;  // >= 1

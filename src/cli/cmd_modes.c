@@ -9,6 +9,7 @@
 #include "cli.h"
 #include "cli_run.h"
 #include "cli_util.h"
+#include "torquesize/stiffness.h"
 
 static const char* usage =
     "usage: torquesize modes MODEL (TRAJ | --at POSE) [--min-frequency HZ] [--speed S]\n"
@@ -20,7 +21,10 @@ static const char* usage =
     "With --at, the modes at one pose, the joint each moves most and the mode shapes; with TRAJ,\n"
     "each mode's lowest and highest frequency over the cycle's poses and where the lowest is.\n"
     "A joint with neither a gear stiffness, a spring nor gravity stiffness moves freely (0 Hz);\n"
-    "a pose gravity tips over is unstable. Exit 0, or 1 when the lowest frequency is below\n"
+    "a pose gravity tips over is unstable. Where a gear gives a stiffness or a link is a tube,\n"
+    "the tool's static deflection under gravity (and the model's external wrench) follows, at\n"
+    "the pose or the largest over the cycle (README \"Stiffness\"). Exit 0, or 1 when the lowest "
+    "frequency is below\n"
     "--min-frequency (a free or unstable mode counts as 0), 2 for bad input.\n"
     "\n"
     "  --at POSE            joint positions, comma-separated, rad or m (\"0,-1.57,1.2,...\")\n"
@@ -39,7 +43,25 @@ typedef struct modes_ctx {
   double *fmin, *fmax, *tmin;
   ts_mode_state* state;
   size_t samples;
+  int stiff;           // 1 when a gear gives a stiffness or a link is a tube
+  ts_deflection dmax;  // the largest static deflection of the tool over the poses
+  double tdmax;        // and when
 } modes_ctx;
+
+// a model whose tool can give under static load (a gear stiffness or a tube)
+static int has_compliance(const ts_model* m) {
+  for (int i = 0; i < m->n; i++) {
+    const ts_joint* j = &m->joints[i];
+    if (j->shape == TS_SHAPE_TUBE) return 1;
+    if (j->train.gear.type != TS_GEAR_NONE && j->train.gear.stiffness > 0) return 1;
+  }
+  return 0;
+}
+
+static void print_deflection(const ts_deflection* d, const char* when) {
+  printf("static deflection of the tool%s: %.4g mm (gears %.4g mm, tubes %.4g mm)\n", when,
+         1e3 * d->norm, 1e3 * d->gears, 1e3 * d->tubes);
+}
 
 static int on_sample(void* vctx, size_t k, double t, const double* q, const double* qd,
                      const double* qdd, const double* tau, const double* terms) {
@@ -56,6 +78,11 @@ static int on_sample(void* vctx, size_t k, double t, const double* q, const doub
     double f = ts_modes_frequency(c->w2, n, i, &st);
     if (c->samples == 0 || f < c->fmin[i]) c->fmin[i] = f, c->tmin[i] = t, c->state[i] = st;
     if (c->samples == 0 || f > c->fmax[i]) c->fmax[i] = f;
+  }
+  if (c->stiff) {
+    ts_deflection d;
+    ts_stiff_deflection(c->m, c->w, q, &d);
+    if (c->samples == 0 || d.norm > c->dmax.norm) c->dmax = d, c->tdmax = t;
   }
   c->samples++;
   return 0;
@@ -126,7 +153,7 @@ int ts_cmd_modes(int argc, char** argv) {
   rc = ts_cli_load_model(&m, pos[0], &o);
   if (rc != TS_EXIT_OK) return rc;
   int n = m->n;
-  modes_ctx c = {.m = m, .w = ts_dyn_ws_create(m)};
+  modes_ctx c = {.m = m, .w = ts_dyn_ws_create(m), .stiff = has_compliance(m)};
   double* buf = calloc((size_t)n * n * 5 + (size_t)n * 6, sizeof *buf);
   c.state = calloc((size_t)n, sizeof *c.state);
   double q[TS_MAX_DOF];
@@ -193,6 +220,11 @@ int ts_cmd_modes(int argc, char** argv) {
       }
     }
     printf("\n");
+    if (c.stiff) {
+      ts_deflection d;
+      ts_stiff_deflection(m, c.w, q, &d);
+      print_deflection(&d, "");
+    }
     lowest = ts_modes_frequency(c.w2, n, 0, NULL);
   } else {
     ts_cli_run r = {
@@ -204,6 +236,11 @@ int ts_cmd_modes(int argc, char** argv) {
     for (int k = 0; k < n; k++) {
       printf("%4d  %12.4g  %10.4g  %12.4g%s\n", k + 1, c.fmin[k], c.tmin[k], c.fmax[k],
              state_text(c.state[k], 1));
+    }
+    if (c.stiff) {
+      char when[48];
+      snprintf(when, sizeof when, " at t = %.4g s", c.tdmax);
+      print_deflection(&c.dmax, when);
     }
     lowest = c.fmin[0];
   }

@@ -33,6 +33,7 @@ static const char* con_unit(const ts_model* m, const char* name) {
   if (strcmp(name, "reach_min") == 0) return "m";
   if (strcmp(name, "mass_max") == 0) return "kg";
   if (strcmp(name, "frequency_min") == 0) return "Hz";
+  if (strcmp(name, "deflection_max") == 0) return "m";
   const char* dot = strrchr(name, '.');
   if (!dot) return "";
   char joint[TS_NAME_MAX];
@@ -115,6 +116,22 @@ static void print_summary(const ts_model* m0, const ts_design* d, const ts_opt_r
     printf("%-*s %16s %8s %16s %8s\n", W, m0->joints[i].name, pb, ub, pa, ua);
   }
   printf("(util: the joint's largest utilisation over its limits)\n");
+  // the arm's own constraints (reach, mass, stiffness), each with its value at the optimum
+  int header = 0;
+  for (int k = 0; k < r->ncon; k++) {
+    const ts_opt_constraint* c = &r->con[k];
+    if (strchr(c->name, '.')) continue;
+    if (!header) printf("\n%-16s %14s %16s\n", "constraint", "optimum", "allowed");
+    header = 1;
+    const char* u = con_unit(r->model, c->name);
+    char v[48], bnd[48];
+    snprintf(v, sizeof v, "%.6g %s", c->value, u);
+    snprintf(bnd, sizeof bnd, "%s %.6g %s", c->lower ? ">=" : "<=", c->bound, u);
+    printf("%-16s %14s %16s%s\n", c->name, v, bnd,
+           c->binding ? "  binding"
+           : c->holds ? ""
+                      : "  VIOLATED");
+  }
   int nb = 0;
   for (int k = 0; k < r->ncon; k++) nb += r->con[k].binding;
   if (nb) {

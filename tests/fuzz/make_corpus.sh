@@ -47,6 +47,8 @@ printf 't,q1,q2,fx,fy,fz,mx,my,mz\n0,0,0,0,-50,0,0,0,1\n0.1,0.1,0.2,0,-50,0,0,0,
   > "$c/traj/wrench_index.csv"
 printf '%s\n' "$(grep -v '^[[:space:]]*#' "$root/data/planar2r_point.yaml")" \
   'external: {force: [0, -50, 0], moment: [0, 0, 1], frame: tool}' > "$c/model_yaml/external_planar2r.yaml"
+printf 'joints:\n  - name: a\n    type: revolute\n    dh: {a: 0.5}\n    link:\n      tube: {outer_diameter: 0.05, wall: 0.002, material: {density: 1550, youngs_modulus: 1.2e11}}\n      add: [{mass: 0.7, com: [-0.1, 0, 0.02], inertia: [1e-3, 2e-3, 3e-3, 0, 0, 0]}]\n' \
+  > "$c/model_yaml/tube_add.yaml"
 
 # budgets (YAML), for the planar 2R and the PUMA 560 models
 printf 'margin: 0.1\njoints:\n  shoulder: {peak: 40, continuous: 15, max_speed: 3.0}\n' > "$c/budget/spec.yaml"

@@ -27,7 +27,7 @@ joints:
       peak_torque: 2.56
       rotor_inertia: 2.52e-5
       mass: 0.377
-    brake: {holding_torque: 2.5, inertia: 1.1e-6, mass: 0.35}           # [BR-8JSA] size 3
+    brake: {holding_torque: 2.5, engage_time: 0.015, inertia: 1.1e-6, mass: 0.35}  # [BR-8JSA] size 3, [MAYR-8982]
     drive: {bus_voltage: 48, peak_current: 21.3, continuous_current: 5.70}  # [KOLL-TBM] the motor's currents
   shoulder_lift_joint: *big
   elbow_joint: *big
@@ -63,7 +63,7 @@ joints:
       thermal_resistance: 9.19
       thermal_time_constant: 43.1
       max_winding_temperature: 125
-    brake: {holding_torque: 1.42, inertia: 1.1e-6, mass: 0.27}          # [BR-8JSA] size 2
+    brake: {holding_torque: 1.42, engage_time: 0.015, inertia: 1.1e-6, mass: 0.27} # [BR-8JSA] size 2, [MAYR-8982]
     drive: {bus_voltage: 48, peak_current: 5, continuous_current: 1.41}   # assumed; 1.41 A [MAXON]
   wrist_2_joint: *small
   wrist_3_joint: *small

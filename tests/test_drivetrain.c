@@ -10,6 +10,7 @@
 
 #include "test_main.h"
 #include "test_shell.h"
+#include "test_readme.h"
 #include "torquesize/torquesize.h"
 
 #ifndef M_PI
@@ -635,63 +636,6 @@ static void cli_check_names_the_part(void** state) {
   assert_contains(slurp("j.xml"), "name=\"gear.life\"");
 }
 
-// The README's text after `marker` (a command it shows): the body of the next ``` block that
-// is not a shell block, in a static buffer; NULL when absent.
-static const char* readme_block(const char* marker) {
-  static char buf[1 << 16];
-  char path[512];
-  snprintf(path, sizeof path, "%s/README.md", TS_SOURCE_DIR);
-  FILE* f = fopen(path, "rb");
-  if (!f) return NULL;
-  static char text[1 << 20];
-  size_t len = fread(text, 1, sizeof text - 1, f);
-  fclose(f);
-  text[len] = 0;
-  const char* p = strstr(text, marker);
-  if (p) p = strstr(p, "\n```\n");      // the end of the shell block
-  if (p) p = strstr(p + 5, "\n```\n");  // the start of the output block
-  const char* e = p ? strstr(p + 5, "\n```") : NULL;
-  if (!e) return NULL;
-  size_t n = (size_t)(e - (p + 5)) + 1;
-  if (n >= sizeof buf) return NULL;
-  memcpy(buf, p + 5, n);
-  buf[n] = 0;
-  return buf;
-}
-
-// every line of the README's output block (but those with "...", which stand for lines left
-// out) is a whole line of out
-static void assert_prints_readme_block(const char* raw, const char* block) {
-  assert_non_null(block);
-  // the output with a leading newline and without trailing blanks (an empty last column)
-  static char out[1 << 20];
-  size_t o = 0;
-  out[o++] = '\n';
-  for (const char* c = raw; *c && o < sizeof out - 1; c++) {
-    if (*c == '\n') {
-      while (o > 1 && out[o - 1] == ' ') o--;
-    }
-    out[o++] = *c;
-  }
-  out[o] = 0;
-  int lines = 0;
-  for (const char* l = block; *l;) {
-    const char* nl = strchr(l, '\n');
-    size_t n = nl ? (size_t)(nl - l) : strlen(l);
-    char line[1024];
-    if (n + 3 > sizeof line) fail_msg("README line too long");
-    snprintf(line, sizeof line, "\n%.*s\n", (int)n, l);
-    if (n && !strstr(line, "...")) {
-      lines++;
-      if (!strstr(out, line)) {
-        fail_msg("the README shows a line the command does not print:%s", line);
-      }
-    }
-    l += n + (nl ? 1 : 0);
-  }
-  assert_true(lines >= 5);
-}
-
 // the README's drive-train examples: the command prints what the README shows (the README is
 // the expected text; the numbers' formulas are tested against closed forms above)
 static void readme_drive_train_examples(void** state) {
@@ -702,9 +646,11 @@ static void readme_drive_train_examples(void** state) {
                        TS_CLI, S, S, S),
                    1);
   const char* out = slurp("stdout.txt");
-  assert_prints_readme_block(out, readme_block("torquesize check data/ur5e.yaml "
-                                               "trajectories/ur5e_pick_place.csv --actuators "
-                                               "data/ur5e_drives.yaml --margin 0.1\n"));
+  assert_prints_readme_block(out,
+                             readme_block("torquesize check data/ur5e.yaml "
+                                          "trajectories/ur5e_pick_place.csv --actuators "
+                                          "data/ur5e_drives.yaml --margin 0.1\n"),
+                             5);
   // the verdict is the shoulder's motor, whatever its number
   assert_contains(out,
                   "FAIL: 1 limit exceeded (margin 0.1): "

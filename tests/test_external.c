@@ -13,6 +13,7 @@
 
 #include "test_main.h"
 #include "test_shell.h"
+#include "test_readme.h"
 #include "torquesize/torquesize.h"
 
 #ifndef M_PI
@@ -748,28 +749,6 @@ static void cli_torque_terms_external(void** state) {
 //------------------------------------------------------------------------------------------------
 // The README's pressing example
 //------------------------------------------------------------------------------------------------
-
-// The README's text after `marker` (a command it shows): the body of the next ``` block that
-// is not a shell block, in a static buffer; NULL when absent.
-static const char* readme_block(const char* marker) {
-  static char buf[1 << 16];
-  static char text[1 << 20];
-  FILE* f = fopen(TS_SOURCE_DIR "/README.md", "rb");
-  if (!f) return NULL;
-  size_t len = fread(text, 1, sizeof text - 1, f);
-  fclose(f);
-  text[len] = 0;
-  const char* p = strstr(text, marker);
-  if (p) p = strstr(p, "\n```\n");      // the end of the shell block
-  if (p) p = strstr(p + 5, "\n```\n");  // the start of the output block
-  const char* e = p ? strstr(p + 5, "\n```") : NULL;
-  if (!e) return NULL;
-  size_t n = (size_t)(e - (p + 5)) + 1;
-  if (n >= sizeof buf) return NULL;
-  memcpy(buf, p + 5, n);
-  buf[n] = 0;
-  return buf;
-}
 
 // the UR5e's flange position in the base frame, from its DH table (data/ur5e.yaml's comment:
 // UR's "DH Parameters for calculations of kinematics and dynamics"), T = Rz(q) Tz(d) Tx(a) Rx(al)

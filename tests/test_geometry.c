@@ -13,6 +13,7 @@
 
 #include "test_main.h"
 #include "test_shell.h"
+#include "test_readme.h"
 #include "torquesize/torquesize.h"
 
 static const double k_pi = 3.14159265358979323846;
@@ -528,6 +529,70 @@ static void min_mass_stops_at_stiffness(void** state) {
   ts_model_destroy(m);
 }
 
+// the README's design example prints what the README shows, warns of nothing (tubes follow their
+// dimensions by definition), writes a model that passes check with the margin, and modes finds the
+// 9 Hz and the 2.5 mm in it
+static void readme_design_example(void** state) {
+  (void)state;
+  const char* S = TS_SOURCE_DIR;
+  assert_int_equal(run("%s optimize %s/data/planar2r_tube.yaml "
+                       "%s/trajectories/planar2r_pick_place_200hz.csv --design "
+                       "%s/data/planar2r_tube_design.yaml -o light.yaml",
+                       TS_CLI, S, S, S),
+                   0);
+  assert_prints_readme_block(
+      slurp("stdout.txt"),
+      readme_block("  --design data/planar2r_tube_design.yaml -o planar2r_tube_light.yaml\n"), 15);
+  assert_true(strstr(slurp("stderr.txt"), "warning") == NULL);
+  assert_int_equal(run("%s check light.yaml %s/trajectories/planar2r_pick_place_200hz.csv "
+                       "--margin 0.1",
+                       TS_CLI, S),
+                   0);
+  assert_int_equal(
+      run("%s modes light.yaml %s/trajectories/planar2r_pick_place_200hz.csv --min-frequency 8.999",
+          TS_CLI, S),
+      0);
+  const char* out = slurp("stdout.txt");
+  assert_non_null(strstr(out, "   1             9         1.3"));
+  assert_non_null(strstr(out,
+                         "static deflection of the tool at t = 1.12 s: 2.5 mm (gears 1.166 mm, "
+                         "tubes 1.35 mm)"));
+}
+
+// a length or mass variable of a link given by mass, COM and inertia is named in a warning, by
+// optimize (with its position in the design) and by sweep
+static void scaling_rules_warn(void** state) {
+  (void)state;
+  const char* S = TS_SOURCE_DIR;
+  write_file("d.yaml",
+             "variables:\n"
+             "  - {path: shoulder_lift_joint.mass, min: 6, max: 9}\n"
+             "  - {path: payload.mass, min: 0, max: 5}\n"
+             "objective: min_peak_utilization\n"
+             "max_evaluations: 20\n");
+  run("%s optimize %s/data/ur5e.yaml %s/trajectories/ur5e_pick_place.csv --design d.yaml", TS_CLI,
+      S, S);
+  const char* err = slurp("stderr.txt");
+  assert_non_null(strstr(err,
+                         "d.yaml:2:12: warning: shoulder_lift_joint.mass: the link is given "
+                         "by mass, com and inertia: its inertia scales with its mass"));
+  assert_non_null(strstr(err,
+                         "d.yaml:3:12: warning: payload.mass: the payload's inertia scales "
+                         "with its mass"));
+  assert_int_equal(
+      run("%s sweep %s/data/planar2r_point.yaml %s/trajectories/planar2r_pick_place.csv "
+          "--vary shoulder.length=0.8:1.0:0.2 -o s.csv",
+          TS_CLI, S, S),
+      0);
+  assert_true(strstr(slurp("stderr.txt"), "warning") == NULL);  // a point follows its segment
+  run("%s sweep %s/data/ur5e.yaml %s/trajectories/ur5e_pick_place.csv "
+      "--vary shoulder_lift_joint.length=0.4:0.45:0.05 -o s.csv",
+      TS_CLI, S, S);
+  assert_non_null(strstr(slurp("stderr.txt"),
+                         "warning: --vary shoulder_lift_joint.length: the link is given by mass, "
+                         "com and inertia: its COM moves along the segment"));
+}
+
 static const struct CMUnitTest tests[] = {
     cmocka_unit_test(tube_mass_and_inertia),
     cmocka_unit_test(tube_solid_bar_and_custom_material),
@@ -542,6 +607,8 @@ static const struct CMUnitTest tests[] = {
     cmocka_unit_test(broken_geometry),
     cmocka_unit_test(write_round_trip),
     cmocka_unit_test(min_mass_stops_at_stiffness),
+    cmocka_unit_test_setup_teardown(readme_design_example, setup, teardown),
+    cmocka_unit_test_setup_teardown(scaling_rules_warn, setup, teardown),
 };
 
 TS_TEST_MAIN(tests)

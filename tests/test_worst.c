@@ -19,6 +19,7 @@
 
 #include "test_main.h"
 #include "test_shell.h"
+#include "test_readme.h"
 #include "torquesize/torquesize.h"
 
 static const double G = 9.81, PI = 3.14159265358979323846;
@@ -463,60 +464,6 @@ static void cli_check_worst(void** state) {
   assert_contains(
       slurp("stdout.txt"),
       "shoulder     worst_holding_peak           46.11 N*m         80 N*m    57.6%  pass");
-}
-
-// The README's text after `marker` (a command it shows): the body of the next ``` block that
-// is not a shell block, in a static buffer; NULL when absent. (As in test_drivetrain.c.)
-static const char* readme_block(const char* marker) {
-  static char buf[1 << 16], text[1 << 20];
-  char path[512];
-  snprintf(path, sizeof path, "%s/README.md", TS_SOURCE_DIR);
-  FILE* f = fopen(path, "rb");
-  if (!f) return NULL;
-  size_t len = fread(text, 1, sizeof text - 1, f);
-  fclose(f);
-  text[len] = 0;
-  const char* p = strstr(text, marker);
-  if (p) p = strstr(p, "\n```\n");      // the end of the shell block
-  if (p) p = strstr(p + 5, "\n```\n");  // the start of the output block
-  const char* e = p ? strstr(p + 5, "\n```") : NULL;
-  if (!e) return NULL;
-  size_t n = (size_t)(e - (p + 5)) + 1;
-  if (n >= sizeof buf) return NULL;
-  memcpy(buf, p + 5, n);
-  buf[n] = 0;
-  return buf;
-}
-
-// every line of the README's output block (but those with "...", which stand for lines left
-// out) is a whole line of out
-static void assert_prints_readme_block(const char* raw, const char* block, int min_lines) {
-  assert_non_null(block);
-  static char out[1 << 20];
-  size_t o = 0;
-  out[o++] = '\n';
-  for (const char* c = raw; *c && o < sizeof out - 1; c++) {
-    if (*c == '\n') {
-      while (o > 1 && out[o - 1] == ' ') o--;
-    }
-    out[o++] = *c;
-  }
-  out[o] = 0;
-  int lines = 0;
-  for (const char* l = block; *l;) {
-    const char* nl = strchr(l, '\n');
-    size_t n = nl ? (size_t)(nl - l) : strlen(l);
-    char line[1024];
-    if (n + 3 > sizeof line) fail_msg("README line too long");
-    snprintf(line, sizeof line, "\n%.*s\n", (int)n, l);
-    if (n && !strstr(line, "...")) {
-      lines++;
-      if (!strstr(out, line))
-        fail_msg("the README shows a line the command does not print:%s", line);
-    }
-    l += n + (nl ? 1 : 0);
-  }
-  assert_true(lines >= min_lines);
 }
 
 // the README's examples print what it shows (the numbers' closed forms are tested above)

@@ -7,11 +7,12 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "waypoints_internal.h"
 #include "yaml_doc.h"
 
 static const char* const k_top_keys[] = {"joints", "rate",  "profile", "waypoints",
-                                         "limits", "dwell", NULL};
-static const char* const k_wp_keys[] = {"t", "q", "qd", NULL};
+                                         "limits", "dwell", "seed",    NULL};
+static const char* const k_wp_keys[] = {"t", "q", "qd", "xyz", "rpy", NULL};
 static const char* const k_limit_keys[] = {"velocity", "acceleration", "jerk", NULL};
 static const char* const k_profile_names[TS_WP_PROFILE_COUNT] = {"quintic", "trapezoidal", "scurve",
                                                                  "spline"};
@@ -45,6 +46,7 @@ static int parse_joints(ts_yld* L, const ts_yn* root, ts_waypoints* w) {
     return ts_yd_fail(L, n, "joints has %d names, at most %d are supported", n->n, TS_MAX_DOF);
   }
   w->ndof = n->n;
+  w->joints_line = n->line, w->joints_col = n->col;
   for (int i = 0; i < n->n; i++) {
     char p[32], name[TS_NAME_MAX];
     const char* s = NULL;
@@ -96,6 +98,28 @@ static int parse_limits(ts_yld* L, const ts_yn* root, ts_waypoints* w) {
   return 0;
 }
 
+// the tool pose of Cartesian waypoint i: xyz (m), rpy (rad, optional); its q row becomes NAN
+static int parse_pose(ts_yld* L, const ts_yn* wp, const char* where, const ts_yn* xyz,
+                      const ts_yn* rpy, ts_waypoints* w, int i) {
+  (void)wp;
+  char p[48];
+  if (!w->xyz) {
+    w->xyz = malloc((size_t)w->nw * 3 * sizeof *w->xyz);
+    w->rpy = malloc((size_t)w->nw * 3 * sizeof *w->rpy);
+    if (!w->xyz || !w->rpy) return ts_yd_nomem(L);
+    for (size_t k = 0; k < (size_t)w->nw * 3; k++) w->xyz[k] = w->rpy[k] = NAN;
+  }
+  snprintf(p, sizeof p, "%s.xyz", where);
+  if (ts_yd_vec(L, xyz, p, 3, &w->xyz[(size_t)i * 3], 0)) return -1;
+  if (rpy) {
+    snprintf(p, sizeof p, "%s.rpy", where);
+    if (ts_yd_vec(L, rpy, p, 3, &w->rpy[(size_t)i * 3], 1)) return -1;
+  }
+  for (int j = 0; j < w->ndof; j++) w->q[(size_t)i * w->ndof + j] = NAN;
+  w->ncart++;
+  return 0;
+}
+
 static int parse_waypoints(ts_yld* L, const ts_yn* root, ts_waypoints* w) {
   const ts_yn* n = need(L, root, "waypoints");
   if (!n) return -1;
@@ -107,17 +131,32 @@ static int parse_waypoints(ts_yld* L, const ts_yn* root, ts_waypoints* w) {
   w->t = malloc((size_t)w->nw * sizeof *w->t);
   w->q = calloc(nq, sizeof *w->q);
   w->qd = calloc(nq, sizeof *w->qd);
-  if (!w->t || !w->q || !w->qd) return ts_yd_nomem(L);
+  w->line = calloc((size_t)w->nw, sizeof *w->line);
+  w->col = calloc((size_t)w->nw, sizeof *w->col);
+  if (!w->t || !w->q || !w->qd || !w->line || !w->col) return ts_yd_nomem(L);
   for (int i = 0; i < w->nw; i++) {
     const ts_yn* wp = n->kids[i];
     char where[32], p[48];
     snprintf(where, sizeof where, "waypoints[%d]", i);
     if (ts_yd_check_map(L, wp, where, where, k_wp_keys)) return -1;
+    w->line[i] = wp->line, w->col[i] = wp->col;
     const ts_yn* q = ts_yd_map_get(wp, "q");
-    if (!q) return ts_yd_fail(L, wp, "%s needs q", where);
-    snprintf(p, sizeof p, "%s.q", where);
-    if (ts_yd_vec(L, q, p, w->ndof, &w->q[(size_t)i * w->ndof], 1)) return -1;
+    const ts_yn* xyz = ts_yd_map_get(wp, "xyz");
+    const ts_yn* rpy = ts_yd_map_get(wp, "rpy");
+    if (q && xyz) return ts_yd_fail(L, xyz, "%s gives both q and xyz: give one of them", where);
+    if (!q && !xyz)
+      return ts_yd_fail(L, wp, "%s needs q (joint angles) or xyz (a tool pose)", where);
+    if (rpy && !xyz) return ts_yd_fail(L, rpy, "%s.rpy needs xyz (the tool position)", where);
+    if (q) {
+      snprintf(p, sizeof p, "%s.q", where);
+      if (ts_yd_vec(L, q, p, w->ndof, &w->q[(size_t)i * w->ndof], 1)) return -1;
+    } else if (parse_pose(L, wp, where, xyz, rpy, w, i)) {
+      return -1;
+    }
     const ts_yn* qd = ts_yd_map_get(wp, "qd");
+    if (qd && xyz) {
+      return ts_yd_fail(L, qd, "%s.qd: waypoint velocities need q, not a tool pose", where);
+    }
     if (qd) {
       if (w->profile != TS_WP_QUINTIC) {
         return ts_yd_fail(L, qd, "%s.qd: waypoint velocities need profile quintic, not %s", where,
@@ -174,7 +213,16 @@ static int parse_spec(ts_yld* L, const ts_yn* root, ts_waypoints* w) {
     return ts_yd_fail(L, dn, "dwell must be >= 0 s, got %g", w->dwell);
   }
   if (parse_limits(L, root, w)) return -1;
-  return parse_waypoints(L, root, w);
+  if (parse_waypoints(L, root, w)) return -1;
+  const ts_yn* sn = ts_yd_map_get(root, "seed");
+  if (sn) {
+    if (ts_yd_vec(L, sn, "seed", w->ndof, w->seed, 1)) return -1;
+    if (!w->xyz || isnan(w->xyz[0])) {
+      return ts_yd_fail(L, sn, "seed is the IK start of waypoints[0], which gives q, not xyz");
+    }
+    w->has_seed = 1;
+  }
+  return 0;
 }
 
 ts_status ts_waypoints_load(ts_waypoints** out, const char* path, char* err, size_t err_sz) {
@@ -218,6 +266,10 @@ void ts_waypoints_destroy(ts_waypoints* w) {
   free(w->t);
   free(w->q);
   free(w->qd);
+  free(w->xyz);
+  free(w->rpy);
+  free(w->line);
+  free(w->col);
   free(w->source);
   free(w);
 }
@@ -227,7 +279,7 @@ void ts_waypoints_destroy(ts_waypoints* w) {
 //------------------------------------------------------------------------------------------------
 
 // one joint's move of one segment
-typedef struct prof {
+typedef struct ts_wp_prof {
   double D;    // distance |q1 - q0|
   double sgn;  // direction, +-1
   double Tj;   // duration of each jerk phase (s), 0 for trapezoidal
@@ -237,7 +289,8 @@ typedef struct prof {
   double ap;   // peak acceleration
   double jk;   // jerk of the jerk phases
   double lam;  // time scale: the joint follows p(t / lam)
-} prof;
+} ts_wp_prof;
+typedef ts_wp_prof prof;
 
 // minimum time of a trapezoidal move of D under v, a
 static double trap_time(double D, double v, double a) {
@@ -461,29 +514,71 @@ static ts_status gen_fail(const ts_waypoints* w, ts_status st, char* err, size_t
   return st;
 }
 
-ts_status ts_waypoints_generate(const ts_waypoints* w, ts_traj** out, char* err, size_t err_sz) {
-  *out = NULL;
+void ts_wp_scratch_free(ts_wp_scratch* s) {
+  free(s->S), free(s->T), free(s->pr), free(s->M), free(s->work);
+  memset(s, 0, sizeof *s);
+}
+
+ts_status ts_wp_scratch_init(ts_wp_scratch* s, const ts_waypoints* w) {
+  memset(s, 0, sizeof *s);
   int n = w->ndof, nseg = w->nw - 1;
   size_t nq = (size_t)w->nw * (size_t)n;
-  double* S = malloc((size_t)nseg * sizeof *S);  // segment start times (s) (nseg)
-  double* T = malloc((size_t)nseg * sizeof *T);  // segment motion times (s) (nseg)
-  prof* pr = NULL;                               // trapezoidal/scurve plans (nseg x ndof)
-  double *M = NULL, *work = NULL;                // spline moments (nw x ndof), work (2 nw)
+  s->S = malloc((size_t)nseg * sizeof *s->S);
+  s->T = malloc((size_t)nseg * sizeof *s->T);
+  if (!timed(w->profile)) s->pr = malloc((size_t)nseg * (size_t)n * sizeof *s->pr);
+  if (w->profile == TS_WP_SPLINE) {
+    s->M = malloc((nq + 2 * (size_t)nseg * n) * sizeof *s->M);
+    s->work = malloc(2 * (size_t)w->nw * sizeof *s->work);
+  }
+  if (!s->S || !s->T || (!timed(w->profile) && !s->pr) ||
+      (w->profile == TS_WP_SPLINE && (!s->M || !s->work))) {
+    ts_wp_scratch_free(s);
+    return TS_ERR_NOMEM;
+  }
+  return TS_OK;
+}
+
+ts_status ts_waypoints_generate(const ts_waypoints* w, ts_traj** out, char* err, size_t err_sz) {
+  *out = NULL;
+  if (w->ncart > 0) {
+    int i = 0;
+    while (i < w->nw && !isnan(w->q[(size_t)i * w->ndof])) i++;
+    if (err && err_sz) {
+      snprintf(err, err_sz,
+               "%s:%d:%d: error: waypoints[%d] gives a tool pose (xyz): solving it needs a robot "
+               "model (traj --model MODEL)",
+               w->source ? w->source : "?", i < w->nw ? w->line[i] : 1, i < w->nw ? w->col[i] : 1,
+               i);
+    }
+    return TS_ERR_INPUT;
+  }
+  ts_wp_scratch sc;
+  if (ts_wp_scratch_init(&sc, w) != TS_OK) {
+    return gen_fail(w, TS_ERR_NOMEM, err, err_sz, "out of memory");
+  }
+  ts_status st = ts_wp_sample(w, &sc, out, err, err_sz);
+  ts_wp_scratch_free(&sc);
+  return st;
+}
+
+ts_status ts_wp_sample(const ts_waypoints* w, ts_wp_scratch* sc, ts_traj** io, char* err,
+                       size_t err_sz) {
+  int n = w->ndof, nseg = w->nw - 1;
+  size_t nq = (size_t)w->nw * (size_t)n;
+  double* S = sc->S;        // segment start times (s) (nseg)
+  double* T = sc->T;        // segment motion times (s) (nseg)
+  prof* pr = sc->pr;        // trapezoidal/scurve plans (nseg x ndof)
+  double* M = sc->M;        // spline moments (nw x ndof), then per segment ends (2 nseg x ndof)
+  double* work = sc->work;  // (2 nw)
   ts_traj* tr = NULL;
   ts_status st = TS_OK;
-  if (!S || !T) goto nomem;
   if (timed(w->profile)) {
     for (int i = 0; i < nseg; i++) T[i] = w->t[i + 1] - w->t[i];
   } else {
-    pr = malloc((size_t)nseg * (size_t)n * sizeof *pr);
-    if (!pr) goto nomem;
     for (int i = 0; i < nseg; i++) T[i] = plan_segment(w, i, &pr[(size_t)i * n]);
   }
   if (w->profile == TS_WP_SPLINE) {
     // moments at the start and end of each segment: Ms[(2 i) n + j], Ms[(2 i + 1) n + j]
-    M = malloc((nq + 2 * (size_t)nseg * n) * sizeof *M);
-    work = malloc(2 * (size_t)w->nw * sizeof *work);
-    if (!M || !work) goto nomem;
     double* Ms = M + nq;
     // one spline through all waypoints, or one clamped cubic per segment between dwells
     int run = w->dwell > 0 ? 2 : w->nw;
@@ -554,7 +649,9 @@ ts_status ts_waypoints_generate(const ts_waypoints* w, ts_traj** out, char* err,
   int snap = tend - (t0 + (double)K / w->rate) < 1e-6 / w->rate;
   size_t ns = K + (snap ? 1 : 2);
   if (snap && K == 0) ns = 2;
-  tr = ts_traj_create(n, ns);
+  // fill the caller's trajectory when it has the size, else a new one
+  ts_traj* into = *io && (*io)->ndof == n && (*io)->ns == ns ? *io : NULL;
+  tr = into ? into : ts_traj_create(n, ns);
   if (!tr) goto nomem;
   int i = 0;
   for (size_t k = 0; k < ns; k++) {
@@ -588,13 +685,14 @@ ts_status ts_waypoints_generate(const ts_waypoints* w, ts_traj** out, char* err,
       }
     }
   }
-  *out = tr;
-  tr = NULL;
-  goto done;
+  if (!into) {
+    ts_traj_destroy(*io);
+    *io = tr;
+  }
+  return TS_OK;
 nomem:
   st = gen_fail(w, TS_ERR_NOMEM, err, err_sz, "out of memory");
 done:
-  ts_traj_destroy(tr);
-  free(S), free(T), free(pr), free(M), free(work);
+  if (tr != *io) ts_traj_destroy(tr);
   return st;
 }

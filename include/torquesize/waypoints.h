@@ -72,6 +72,16 @@ typedef struct ts_waypoints {
   double jmax[TS_MAX_DOF];  // jerk limits (rad/s^3 or m/s^3) (ndof); NAN likewise
   double dwell;             // rest at each waypoint after the first (s), >= 0
   char* source;             // file name used in messages
+  // Cartesian waypoints (ik.h): a waypoint gives the tool pose instead of q
+  int ncart;     // waypoints that give a tool pose (0: every waypoint gives q)
+  double* xyz;   // tool positions (m) (nw x 3) in the base frame; NAN rows for joint waypoints
+  double* rpy;   // tool orientations roll, pitch, yaw (rad) (nw x 3), R = Rz(y) Ry(p) Rx(r);
+                 // NAN rows where not given (joint waypoints, position-only tool poses)
+  int* line;     // where each waypoint's mapping starts in source (nw), 1-based
+  int* col;      // (nw), 1-based
+  int has_seed;  // 1 when the spec gives `seed`
+  double seed[TS_MAX_DOF];      // IK start of waypoints[0] when it gives xyz (rad or m) (ndof)
+  int joints_line, joints_col;  // where `joints` is in source
 } ts_waypoints;
 
 // Load a waypoint spec ("-" reads standard input); the caller owns *out (ts_waypoints_destroy).
@@ -79,8 +89,12 @@ typedef struct ts_waypoints {
 // such as "30 deg"), limits {velocity[ndof], acceleration[ndof], jerk[ndof]} (required by
 // trapezoidal: velocity and acceleration; scurve: all three; checked > 0 whenever given), dwell.
 // t is required (and strictly increasing) for quintic and spline, ignored otherwise; qd only
-// with quintic and dwell 0. On failure *out is NULL, TS_ERR_INPUT (or TS_ERR_IO / TS_ERR_NOMEM)
-// is returned and err holds "FILE:LINE:COL: error: message".
+// with quintic and dwell 0. A waypoint may give the tool pose {t?, xyz[3], rpy?[3]} instead of q
+// (rpy angles such as "90 deg"; without rpy only the position is asked for); its q row is then
+// NAN until a task (ik.h) solves it. Joint and Cartesian waypoints may be mixed in one spec;
+// `seed: [ndof]` (angles as q) starts the IK of waypoints[0], only when that gives xyz. On failure
+// *out is NULL, TS_ERR_INPUT (or TS_ERR_IO / TS_ERR_NOMEM) is returned and err holds
+// "FILE:LINE:COL: error: message".
 TS_API ts_status ts_waypoints_load(ts_waypoints** out, const char* path, char* err, size_t err_sz);
 
 // Free a spec; accepts NULL.
@@ -93,7 +107,8 @@ TS_API double ts_waypoints_segment_time(const ts_waypoints* w, int i);
 // Sample the trajectory of w (see the top of this header) into a new trajectory *out (owned by
 // the caller, ts_traj_destroy) of w->ndof joints. On failure *out is NULL and err holds
 // "FILE: error: message" (TS_ERR_INPUT: no motion, more than 1e7 samples, or a profile that is not
-// finite; TS_ERR_NOMEM).
+// finite; TS_ERR_NOMEM). A spec with Cartesian waypoints (ncart > 0) needs a model: this call
+// refuses it with "FILE:LINE:COL: error: ..." at its first one; ts_task_solve() (ik.h) samples it.
 TS_API ts_status ts_waypoints_generate(const ts_waypoints* w, ts_traj** out, char* err,
                                        size_t err_sz);
 

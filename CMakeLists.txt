@@ -75,6 +75,7 @@ set(TS_SOURCES
   src/model_path.c
   src/optimize.c
   src/waypoints.c
+  src/ik.c
   src/sweep.c
   src/report_json.c
   src/report.c

@@ -7,6 +7,7 @@
 #include "torquesize/dynamics.h"
 #include "torquesize/model.h"
 #include "torquesize/forward.h"
+#include "torquesize/ik.h"
 #include "torquesize/modes.h"
 #include "torquesize/simulate.h"
 #include "torquesize/stop.h"

@@ -1,20 +1,28 @@
-// torquesize traj SPEC [-o CSV]
+// torquesize traj SPEC [--model MODEL] [-o CSV]
 #include <stdio.h>
 #include <stdlib.h>
 
 #include "cli.h"
+#include "cli_run.h"
 #include "cli_util.h"
+#include "torquesize/ik.h"
 #include "torquesize/waypoints.h"
 
 static const char* usage =
-    "usage: torquesize traj SPEC [-o CSV]\n"
+    "usage: torquesize traj SPEC [--model MODEL] [-o CSV]\n"
     "\n"
     "Generates a joint trajectory from a waypoint spec (YAML: joints, rate, profile\n"
     "quintic|trapezoidal|scurve|spline, waypoints, limits, dwell; see README) and writes it as\n"
     "CSV with columns t, q.<joint>, qd.<joint>, qdd.<joint>. Velocities and accelerations are\n"
-    "the profile's exact derivatives. Exit 0 on success, 2 for bad input.\n"
+    "the profile's exact derivatives. A waypoint may give the tool pose {t, xyz, rpy} instead\n"
+    "of q (rpy optional: position only); inverse kinematics of MODEL turns it into joint angles,\n"
+    "each seeded from the waypoint before (the first from the spec's seed, else q = 0). Exit 0\n"
+    "on success, 2 for bad input (an unreachable tool pose included).\n"
     "\n"
-    "  -o CSV   output file (default standard output; written atomically)\n";
+    "  -o CSV         output file (default standard output; written atomically)\n"
+    "  --model MODEL  the robot whose tool the Cartesian waypoints place (its joints are the\n"
+    "                 spec's joints)\n"
+    "\n" TS_CLI_MODEL_USAGE;
 
 static int write_csv(FILE* f, const ts_waypoints* w, const ts_traj* tr) {
   static const char* const pre[3] = {"q.", "qd.", "qdd."};
@@ -46,19 +54,39 @@ static int write_csv(FILE* f, const ts_waypoints* w, const ts_traj* tr) {
 }
 
 int ts_cmd_traj(int argc, char** argv) {
-  const char *pos[1] = {NULL}, *out_path = "-";
+  const char *pos[1] = {NULL}, *out_path = "-", *model_path = NULL;
   ts_cli_common o = ts_cli_common_defaults();
-  const ts_cli_valued valued[] = {{"-o", &out_path}, {NULL, NULL}};
-  const ts_cli_spec spec = {usage, "", valued, NULL, pos, 1, "traj needs SPEC"};
+  const ts_cli_valued valued[] = {{"-o", &out_path}, {"--model", &model_path}, {NULL, NULL}};
+  const ts_cli_spec spec = {usage, TS_CLI_MODEL_OPTS, valued, NULL, pos, 1, "traj needs SPEC"};
   int rc;
   if (ts_cli_parse(argc, argv, &spec, &o, &rc)) return rc;
+  if (!model_path && (o.load.tip || o.load.actuators || o.load.effort_as != TS_EFFORT_NONE)) {
+    ts_cli_error("traj: --tip, --effort-as and --actuators need --model");
+    return TS_EXIT_INPUT;
+  }
   char err[1024];
   ts_waypoints* w = NULL;
   ts_traj* tr = NULL;
+  ts_model* m = NULL;
+  ts_task* task = NULL;
   ts_status st = ts_waypoints_load(&w, pos[0], err, sizeof err);
-  if (st == TS_OK) st = ts_waypoints_generate(w, &tr, err, sizeof err);
+  if (st == TS_OK && model_path) {
+    // the model's tool places the Cartesian waypoints
+    rc = ts_cli_load_model(&m, model_path, &o);
+    if (rc != TS_EXIT_OK) {
+      ts_waypoints_destroy(w);
+      return rc;
+    }
+    st = ts_task_create(&task, w, m, err, sizeof err);
+    if (st == TS_OK) st = ts_task_solve(task, m, &tr, err, sizeof err);
+  } else if (st == TS_OK) {
+    st = ts_waypoints_generate(w, &tr, err, sizeof err);
+  }
+  ts_task_destroy(task);
+  ts_model_destroy(m);
   if (st != TS_OK) {
     fprintf(stderr, "%s\n", err);
+    ts_traj_destroy(tr);
     ts_waypoints_destroy(w);
     return ts_cli_exit_code(st);
   }

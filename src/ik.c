@@ -11,6 +11,7 @@
 #include "waypoints_internal.h"
 
 #define TS_IK_PI 3.14159265358979323846
+#define TS_IK_STEP_MAX 0.5  // largest step of one joint in one iteration (rad or m)
 
 static const char* const k_ik_status_names[TS_IK_STATUS_COUNT] = {"converged", "unreachable"};
 
@@ -251,10 +252,13 @@ ts_status ts_ik_solve(const ts_model* m, ts_ik_ws* w, const ts_ik_settings* s, d
       lambda *= nu, nu *= 2.0;
       continue;
     }
-    // trial q_n = clamp(q + h); the step taken is h_e = q_n - q
-    double hh = 0.0, qq = 0.0;
+    // at most TS_IK_STEP_MAX per joint (the direction kept), so that a far target does not
+    // throw the arm into another basin; trial q_n = clamp(q + h), the step taken h_e = q_n - q
+    double hmax = 0.0, hh = 0.0, qq = 0.0;
+    for (int i = 0; i < n; i++) hmax = fmax(hmax, fabs(w->h[i]));
+    double sc = hmax > TS_IK_STEP_MAX ? TS_IK_STEP_MAX / hmax : 1.0;
     for (int i = 0; i < n; i++) {
-      w->qn[i] = clampd(q[i] + w->h[i], w->lo[i], w->hi[i]);
+      w->qn[i] = clampd(q[i] + sc * w->h[i], w->lo[i], w->hi[i]);
       w->h[i] = w->qn[i] - q[i];
       hh += w->h[i] * w->h[i], qq += q[i] * q[i];
     }

@@ -144,9 +144,10 @@ static int parse_waypoints(ts_yld* L, const ts_yn* root, ts_waypoints* w) {
     const ts_yn* xyz = ts_yd_map_get(wp, "xyz");
     const ts_yn* rpy = ts_yd_map_get(wp, "rpy");
     if (q && xyz) return ts_yd_fail(L, xyz, "%s gives both q and xyz: give one of them", where);
-    if (!q && !xyz)
-      return ts_yd_fail(L, wp, "%s needs q (joint angles) or xyz (a tool pose)", where);
     if (rpy && !xyz) return ts_yd_fail(L, rpy, "%s.rpy needs xyz (the tool position)", where);
+    if (!q && !xyz) {
+      return ts_yd_fail(L, wp, "%s needs q (joint angles) or xyz (a tool pose)", where);
+    }
     if (q) {
       snprintf(p, sizeof p, "%s.q", where);
       if (ts_yd_vec(L, q, p, w->ndof, &w->q[(size_t)i * w->ndof], 1)) return -1;

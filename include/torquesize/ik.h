@@ -9,7 +9,9 @@
 // the joint ranges. The damping adapts by the gain ratio rho = (F(q) - F(q + h)) / (h' g -
 // 1/2 h' J'J h), g = J' e (Madsen, Nielsen, Tingleff, "Methods for non-linear least squares
 // problems", 2004, sec. 3.2): a step with rho > 0 is taken and lambda *= max(1/3, 1 - (2 rho -
-// 1)^3); otherwise lambda *= nu, nu *= 2. lambda starts at 1e-3 max diag(J' J).
+// 1)^3); otherwise lambda *= nu, nu *= 2. lambda starts at 1e-3 max diag(J' J). A step is
+// shortened (its direction kept) to at most 0.5 rad (or m) per joint, so that a far target does
+// not throw the arm into another basin of F.
 // Weighting: w_r (m/rad, ts_ik_settings.rot_weight, default 1) converts orientation error into a
 // length: 1 mrad of orientation weighs as much as 1 mm of position. It only matters where the
 // pose cannot be reached (the compromise found); a reachable pose is met in both.

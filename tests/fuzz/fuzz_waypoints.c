@@ -1,7 +1,9 @@
 // libFuzzer harness: the waypoint spec loader (ts_waypoints_load, a path) and, on success, the
 // sampler ts_waypoints_generate. The library refuses more than 1e8 samples, which is still up to
 // 15 GB for 6 joints: the harness generates only when rate * duration <= FUZZ_MAX_SAMPLES, so a
-// spec with a huge rate or duration is not a timeout or an out-of-memory of the fuzzer.
+// spec with a huge rate or duration is not a timeout or an out-of-memory of the fuzzer. A spec
+// with tool poses (xyz) and a timed profile is also solved for the planar 2R arm (ts_task_create,
+// ts_task_solve) when its joints are that arm's.
 #include "fuzz_common.h"
 
 #include <math.h>
@@ -49,6 +51,23 @@ int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       abort();
     }
     ts_traj_destroy(tr);
+  }
+  // Cartesian waypoints: the IK of the planar arm, then the sampler
+  if (w->ncart > 0 && dur * w->rate <= FUZZ_MAX_SAMPLES && w->nw <= 1000) {
+    const ts_model* m = fuzz_model(0);
+    ts_task* task = NULL;
+    st = ts_task_create(&task, w, m, err, sizeof err);
+    fuzz_check_err(err, sizeof err, st);
+    if (st == TS_OK) {
+      ts_traj* tr = NULL;
+      st = ts_task_solve(task, m, &tr, err, sizeof err);
+      fuzz_check_err(err, sizeof err, st);
+      if (st == TS_OK ? !tr || tr->ndof != w->ndof || tr->ns < 2 : tr != NULL) abort();
+      ts_traj_destroy(tr);
+    } else if (task) {
+      abort();
+    }
+    ts_task_destroy(task);
   }
   ts_waypoints_destroy(w);
   return 0;

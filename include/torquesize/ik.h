@@ -130,17 +130,18 @@ TS_API ts_status ts_task_create(ts_task** out, const ts_waypoints* spec, const t
 // Free a task; accepts NULL.
 TS_API void ts_task_destroy(ts_task* t);
 
-// Solve every Cartesian waypoint for m (same joints as at ts_task_create; lengths may differ) and
-// sample the trajectory into *traj (spec->ndof joints, the spec's column order). *traj may be
-// NULL or a trajectory from an earlier call: it is filled in place when its sample count is
-// right, which for the timed profiles (quintic, spline) it always is (their times do not depend
-// on q), so after the first call they allocate nothing; trapezoidal and scurve move as long as
-// the limits need for the solved q, and a new trajectory replaces *traj (the old one destroyed)
-// when the count changes. On an unreachable pose TS_ERR_INPUT with
+// Solve every Cartesian waypoint for m (same joints as at ts_task_create; lengths may differ) by
+// ts_ik_solve with ts_ik_default_settings() and the seeds above, then sample the trajectory into
+// *traj (spec->ndof joints, the spec's column order). *traj may be NULL or a trajectory from an
+// earlier call: it is filled in place when its sample count is right, which for the timed
+// profiles (quintic, spline) it always is (their times do not depend on q), so after the first
+// call they allocate nothing; trapezoidal and scurve move as long as the limits need for the
+// solved q, and a new trajectory replaces *traj (the old one destroyed) when the count changes.
+// On an unreachable pose TS_ERR_INPUT with
 // "FILE:LINE:COL: error: waypoint K: the tool pose is unreachable: it misses by D m (and A deg)"
 // (K from 1, the location that of the waypoint; "and A deg" only where an orientation is asked
-// for); *traj and the remembered solution are then unchanged. The other errors are
-// ts_waypoints_generate's.
+// for); *traj and the remembered solution are then unchanged. The sampler's errors are
+// ts_waypoints_generate's (*traj's samples may then be overwritten; the solution is unchanged).
 TS_API ts_status ts_task_solve(ts_task* t, const ts_model* m, ts_traj** traj, char* err,
                                size_t err_sz);
 

@@ -393,6 +393,11 @@ const double* ts_task_q(const ts_task* t) { return t->q; }
 
 ts_ik_result ts_task_result(const ts_task* t, int i) { return t->res[i]; }
 
+void ts_task_seed(ts_task* t, const double* q) {
+  memcpy(t->q, q, (size_t)t->spec->nw * (size_t)t->spec->ndof * sizeof *t->q);
+  t->solved = 1;
+}
+
 ts_status ts_task_solve(ts_task* t, const ts_model* m, ts_traj** traj, char* err, size_t err_sz) {
   const ts_waypoints* s = t->spec;
   int nd = s->ndof;

@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "torquesize/ik.h"
 #include "torquesize/modes.h"
 #include "torquesize/sizing.h"
 #include "torquesize/stiffness.h"
@@ -424,7 +425,11 @@ typedef struct con_def {
 
 struct ts_opt {
   const ts_design* d;
-  const ts_traj* tr;
+  const ts_traj* tr;  // the trajectory of the last evaluation (the given one, or ttraj)
+  ts_task* task;      // a Cartesian task, re-solved for every design, or NULL
+  ts_traj* ttraj;     // (task) the joint trajectory of the last evaluated design
+  ts_traj* btraj;     // (task) the best design's
+  double speed;       // (task) the speed factor applied to every solved trajectory
   ts_opt_settings s;
   ts_model* base;  // the model as given
   ts_model* work;  // every evaluation
@@ -482,6 +487,9 @@ void ts_opt_destroy(ts_opt* o) {
   ts_model_destroy(o->base);
   ts_model_destroy(o->work);
   ts_model_destroy(o->best);
+  ts_task_destroy(o->task);
+  ts_traj_destroy(o->ttraj);
+  ts_traj_destroy(o->btraj);
   ts_dyn_ws_destroy(o->ws);
   ts_metrics_destroy(o->acc);
   free(o->jm);
@@ -524,9 +532,16 @@ static int eval_design(ts_opt* o, const double* x, double* fnat, double* G, ts_o
                        char* err, size_t err_sz) {
   const ts_design* d = o->d;
   ts_model* w = o->work;
-  const ts_traj* tr = o->tr;
   o->evals++;
   int ok = apply_design(w, o->base, d, x, err, err_sz) == TS_OK;
+  if (ok && o->task) {
+    // the task held: its joint trajectory solved again for this design (an unreachable pose
+    // refuses the design)
+    ok = ts_task_solve(o->task, w, &o->ttraj, err, err_sz) == TS_OK;
+    if (ok && o->speed != 1.0) ts_traj_scale_speed(o->ttraj, o->speed);
+    if (ok) o->tr = o->ttraj;
+  }
+  const ts_traj* tr = o->tr;
   if (ok) {
     // the trajectory through the dynamics and the metrics, as ts_metrics_traj() does it
     size_t n = (size_t)w->n;
@@ -736,18 +751,20 @@ static void nl_constraints(unsigned m, double* res, unsigned n, const double* u,
 
 static size_t alloc_count(size_t n) { return n > 0 ? n : 1; }
 
-ts_status ts_opt_create(ts_opt** out, const ts_model* m, const ts_traj* tr, const ts_design* d,
-                        const ts_opt_settings* settings, char* err, size_t err_sz) {
-  if (!out) return TS_ERR_USAGE;
-  *out = NULL;
-  if (!m || !tr || !d || d->nvar < 1 || d->nvar > TS_OPT_VAR_MAX || tr->ndof != m->n ||
-      tr->ns < 2) {
-    return TS_ERR_USAGE;
-  }
+static ts_status opt_create(ts_opt** out, const ts_model* m, const ts_traj* tr, ts_task* task,
+                            ts_traj* ttraj, double speed, const ts_design* d,
+                            const ts_opt_settings* settings, char* err, size_t err_sz) {
   ts_opt* o = calloc(1, sizeof *o);
-  if (!o) return TS_ERR_NOMEM;
+  if (!o) {
+    ts_task_destroy(task);
+    ts_traj_destroy(ttraj);
+    return TS_ERR_NOMEM;
+  }
   o->d = d;
   o->tr = tr;
+  o->task = task;
+  o->ttraj = ttraj;
+  o->speed = speed;
   o->s = settings ? *settings : ts_opt_default_settings();
   o->nv = d->nvar;
   o->epi = (d->algorithm == TS_ALG_SLSQP || d->algorithm == TS_ALG_MMA) &&
@@ -810,6 +827,7 @@ ts_status ts_opt_create(ts_opt** out, const ts_model* m, const ts_traj* tr, cons
     return TS_ERR_INPUT;
   }
   if (fabs(f0) > 0) o->fscale = fabs(f0);
+  if (o->task && !(o->btraj = ts_traj_create(o->ttraj->ndof, o->ttraj->ns))) goto nomem;
   o->evals = 0;
   o->have_best = 0;
   *out = o;
@@ -819,6 +837,67 @@ nomem:
   ts_opt_destroy(o);
   if (err && err_sz) snprintf(err, err_sz, "out of memory");
   return TS_ERR_NOMEM;
+}
+
+ts_status ts_opt_create(ts_opt** out, const ts_model* m, const ts_traj* tr, const ts_design* d,
+                        const ts_opt_settings* settings, char* err, size_t err_sz) {
+  if (!out) return TS_ERR_USAGE;
+  *out = NULL;
+  if (!m || !tr || !d || d->nvar < 1 || d->nvar > TS_OPT_VAR_MAX || tr->ndof != m->n ||
+      tr->ns < 2) {
+    return TS_ERR_USAGE;
+  }
+  return opt_create(out, m, tr, NULL, NULL, 1.0, d, settings, err, err_sz);
+}
+
+ts_status ts_opt_create_task(ts_opt** out, const ts_model* m, const ts_waypoints* task,
+                             double speed, const ts_design* d, const ts_opt_settings* settings,
+                             char* err, size_t err_sz) {
+  if (!out) return TS_ERR_USAGE;
+  *out = NULL;
+  if (!m || !task || !d || d->nvar < 1 || d->nvar > TS_OPT_VAR_MAX || task->ndof != m->n ||
+      !(speed > 0)) {
+    return TS_ERR_USAGE;
+  }
+  for (int j = 0; j < m->n; j++) {
+    if (strcmp(task->names[j], m->joints[j].name) != 0) {
+      if (err && err_sz) {
+        snprintf(err, err_sz, "%s: error: the task's joints must be the model's, in its order (%s "
+                 "where the model has %s)", task->source ? task->source : "task", task->names[j],
+                 m->joints[j].name);
+      }
+      return TS_ERR_INPUT;
+    }
+  }
+  ts_task* t = NULL;
+  ts_traj* tr = NULL;
+  ts_status st = ts_task_create(&t, task, m, err, err_sz);
+  if (st == TS_OK) st = ts_task_solve(t, m, &tr, err, err_sz);
+  if (st == TS_OK && tr->ns < 2) st = TS_ERR_INPUT;
+  if (st != TS_OK) {
+    ts_task_destroy(t);
+    ts_traj_destroy(tr);
+    return st;
+  }
+  if (speed != 1.0) ts_traj_scale_speed(tr, speed);
+  return opt_create(out, m, tr, t, tr, speed, d, settings, err, err_sz);
+}
+
+// dst (a trajectory of the right shape, or replaced by one) = src; 0, or -1 out of memory
+static int traj_copy(ts_traj** dst, const ts_traj* src) {
+  if (!*dst || (*dst)->ns != src->ns || (*dst)->ndof != src->ndof ||
+      (!(*dst)->wrench) != (!src->wrench)) {
+    ts_traj_destroy(*dst);
+    *dst = ts_traj_create(src->ndof, src->ns);
+    if (!*dst || (src->wrench && ts_traj_alloc_wrench(*dst) != TS_OK)) return -1;
+  }
+  size_t nn = src->ns * (size_t)src->ndof;
+  memcpy((*dst)->t, src->t, src->ns * sizeof *src->t);
+  memcpy((*dst)->q, src->q, nn * sizeof *src->q);
+  memcpy((*dst)->qd, src->qd, nn * sizeof *src->qd);
+  memcpy((*dst)->qdd, src->qdd, nn * sizeof *src->qdd);
+  if (src->wrench) memcpy((*dst)->wrench, src->wrench, 6 * src->ns * sizeof *src->wrench);
+  return 0;
 }
 
 ts_status ts_opt_evaluate(ts_opt* o, const double* x, double* objective, ts_opt_constraint* con,
@@ -1026,6 +1105,8 @@ ts_status ts_opt_run(ts_opt* o, ts_opt_result* r) {
   memcpy(r->x, o->best_x, (size_t)o->nv * sizeof *r->x);
   if (eval_design(o, r->x, &fb, o->G, o->best_con, NULL, 0) != 0) return TS_ERR_INTERNAL;
   (void)ts_model_assign(o->best, o->work);
+  if (o->task && traj_copy(&o->btraj, o->ttraj) != 0) return TS_ERR_NOMEM;
+  r->traj = o->task ? o->btraj : o->tr;
   r->feasible = o->best_feas;
   r->objective = fb;
   r->max_violation = o->best_viol;

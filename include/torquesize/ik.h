@@ -149,6 +149,11 @@ TS_API ts_status ts_task_solve(ts_task* t, const ts_model* m, ts_traj** traj, ch
 // seeds before any; owned by the task.
 TS_API const double* ts_task_q(const ts_task* t);
 
+// Seed the next solve with the joint waypoints q (nw x ndof, the spec's column order, as
+// ts_task_q gives them), as if a solve had found them. The sweep seeds every point from the base
+// design's solution, so that a row does not depend on the points a thread solved before it.
+TS_API void ts_task_seed(ts_task* t, const double* q);
+
 // The IK result of Cartesian waypoint i (0 <= i < nw) in the last solve; a joint waypoint's is
 // converged with zero errors.
 TS_API ts_ik_result ts_task_result(const ts_task* t, int i);

@@ -59,6 +59,7 @@
 #include "torquesize/path.h"
 #include "torquesize/status.h"
 #include "torquesize/trajectory.h"
+#include "torquesize/waypoints.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -184,6 +185,16 @@ typedef struct ts_opt ts_opt;
 TS_API ts_status ts_opt_create(ts_opt** out, const ts_model* m, const ts_traj* tr,
                                const ts_design* d, const ts_opt_settings* settings, char* err,
                                size_t err_sz);
+// An optimiser that holds a Cartesian task fixed (ik.h): the joint trajectory is solved again for
+// every design by ts_task_solve (each Cartesian waypoint seeded from its own solution for the
+// design evaluated before), run `speed` times faster, and a design for which a pose is
+// unreachable is refused (it counts as infeasible, as a model the rules refuse does). task's
+// joints must be m's, in m's order; task must outlive the optimiser. Where the profile's duration
+// depends on q (trapezoidal, scurve) an evaluation may allocate a new trajectory.
+TS_API ts_status ts_opt_create_task(ts_opt** out, const ts_model* m, const ts_waypoints* task,
+                                    double speed, const ts_design* d,
+                                    const ts_opt_settings* settings, char* err, size_t err_sz);
+
 // Free; accepts NULL.
 TS_API void ts_opt_destroy(ts_opt* o);
 
@@ -214,6 +225,7 @@ typedef struct ts_opt_result {
   int starts;                // local searches run
   int nlopt_code;            // nlopt_result of the last NLopt run (diagnostics)
   const ts_model* model;     // the model at x, updated; owned by the optimiser
+  const ts_traj* traj;       // the trajectory at x: the given one, or the task solved for x
   int ncon;
   const ts_opt_constraint* con;  // (ncon) the constraints at x; owned by the optimiser
 } ts_opt_result;

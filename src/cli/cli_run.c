@@ -300,3 +300,44 @@ int ts_cli_load_budget(ts_budget** b, const char* path, const ts_model* m) {
   }
   return TS_EXIT_OK;
 }
+
+static int has_suffix(const char* s, const char* suf) {
+  size_t n = strlen(s), k = strlen(suf);
+  return n >= k && strcmp(s + n - k, suf) == 0;
+}
+
+ts_status ts_cli_load_traj_or_task(ts_traj** tr, ts_waypoints** task, const char* path,
+                                   const ts_model* m, char* err, size_t err_sz) {
+  *tr = NULL;
+  *task = NULL;
+  if (!has_suffix(path, ".yaml") && !has_suffix(path, ".yml")) {
+    return ts_traj_load(tr, path, m, err, err_sz);
+  }
+  ts_waypoints* w = NULL;
+  ts_status st = ts_waypoints_load(&w, path, err, err_sz);
+  if (st != TS_OK) return st;
+  for (int j = 0; j < m->n && j < w->ndof; j++) {
+    if (w->ndof != m->n || strcmp(w->names[j], m->joints[j].name) != 0) break;
+    if (j == m->n - 1) goto names_ok;
+  }
+  snprintf(err, err_sz, "%s: error: the spec's joints must be the model's, in the model's order",
+           path);
+  ts_waypoints_destroy(w);
+  return TS_ERR_INPUT;
+names_ok:
+  if (w->ncart == 0) {
+    st = ts_waypoints_generate(w, tr, err, err_sz);
+    ts_waypoints_destroy(w);
+    return st;
+  }
+  ts_task* t = NULL;
+  st = ts_task_create(&t, w, m, err, err_sz);
+  if (st == TS_OK) st = ts_task_solve(t, m, tr, err, err_sz);
+  ts_task_destroy(t);
+  if (st != TS_OK) {
+    ts_waypoints_destroy(w);
+    return st;
+  }
+  *task = w;
+  return TS_OK;
+}

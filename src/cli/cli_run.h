@@ -50,4 +50,11 @@ int ts_cli_load_model(ts_model** m, const char* path, const ts_cli_common* c);
 // return the exit code.
 int ts_cli_load_budget(ts_budget** b, const char* path, const ts_model* m);
 
+// TRAJ of optimize and sweep: a trajectory CSV, or a waypoint spec (a path ending in .yaml or
+// .yml). A spec whose waypoints are all joint positions is sampled into *tr; one with tool poses
+// (Cartesian waypoints) is returned in *task (owned by the caller, ts_waypoints_destroy), *tr
+// then holds its joint trajectory for m (owned too). Errors (FILE:LINE:COL) in err.
+ts_status ts_cli_load_traj_or_task(ts_traj** tr, ts_waypoints** task, const char* path,
+                                   const ts_model* m, char* err, size_t err_sz);
+
 #endif  // TS_CLI_RUN_H

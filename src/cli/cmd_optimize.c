@@ -286,11 +286,14 @@ int ts_cmd_optimize(int argc, char** argv) {
   ts_model* m = NULL;
   ts_traj* tr = NULL;
   ts_design* d = NULL;
+  ts_waypoints* task = NULL;
   ts_opt* opt = NULL;
   eval_full before = {0}, after = {0};
   rc = ts_cli_load_model(&m, model_path, &o);
   if (rc != TS_EXIT_OK) return rc;
-  ts_status st = ts_traj_load(&tr, traj_path, m, err, sizeof err);
+  // TRAJ: a trajectory CSV, or a waypoint spec (YAML) whose Cartesian waypoints are a task the
+  // optimiser holds fixed, solving the joint trajectory again for every design
+  ts_status st = ts_cli_load_traj_or_task(&tr, &task, traj_path, m, err, sizeof err);
   if (st == TS_OK) st = ts_design_load(&d, design_path, m, err, sizeof err);
   if (st != TS_OK) {
     fprintf(stderr, "%s\n", err);
@@ -304,10 +307,11 @@ int ts_cmd_optimize(int argc, char** argv) {
               d->var[i].path.text, d->var[i].path.rule);
     }
   }
-  ts_traj_scale_speed(tr, o.speed);
+  ts_traj_scale_speed(tr, o.speed);  // (a task's trajectory: scaled again after every solve)
   ts_opt_settings s = ts_opt_default_settings();
   s.method = o.method;
-  st = ts_opt_create(&opt, m, tr, d, &s, err, sizeof err);
+  st = task ? ts_opt_create_task(&opt, m, task, o.speed, d, &s, err, sizeof err)
+            : ts_opt_create(&opt, m, tr, d, &s, err, sizeof err);
   if (st != TS_OK) {
     if (st == TS_ERR_INPUT) {
       fprintf(stderr, "%s: error: the starting design cannot be evaluated: %s\n", d->source, err);
@@ -327,7 +331,7 @@ int ts_cmd_optimize(int argc, char** argv) {
 
   // every metric of the design before and after, as `check` reports them
   st = evaluate_full(&before, m, tr, o.method, d->margin);
-  if (st == TS_OK) st = evaluate_full(&after, r.model, tr, o.method, d->margin);
+  if (st == TS_OK) st = evaluate_full(&after, r.model, r.traj, o.method, d->margin);
   if (st != TS_OK) {
     ts_cli_error("evaluating the result failed: %s", ts_status_str(st));
     rc = ts_cli_exit_code(st);
@@ -376,6 +380,7 @@ done:
   free(before.jm), free(before.jc), free(after.jm), free(after.jc);
   ts_opt_destroy(opt);
   ts_design_destroy(d);
+  ts_waypoints_destroy(task);
   ts_traj_destroy(tr);
   ts_model_destroy(m);
   return rc;

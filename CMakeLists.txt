@@ -76,6 +76,8 @@ set(TS_SOURCES
   src/optimize.c
   src/waypoints.c
   src/sweep.c
+  src/regressor.c
+  src/montecarlo.c
   src/report_json.c
   src/report.c
   src/plot.c
@@ -128,6 +130,7 @@ add_executable(torquesize_cli
   src/cli/cmd_stop.c
   src/cli/cmd_worst.c
   src/cli/cmd_sweep.c
+  src/cli/cmd_montecarlo.c
   src/cli/fmt_double.cc
   src/cli/bench_mujoco.c
 )
@@ -171,7 +174,7 @@ if(TS_BUILD_TESTS)
   enable_testing()
   pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
   # one executable per module; one CTest entry per cmocka case (found in the source)
-  foreach(mod model model_write urdf urdf_data trajectory waypoints dynamics external sizing drivetrain drivetrain_yaml modes forward simulate stop worst catalog select select_parts plot optimize sweep fmt edge cli)
+  foreach(mod model model_write urdf urdf_data trajectory waypoints dynamics external sizing drivetrain drivetrain_yaml modes forward simulate stop worst catalog select select_parts plot optimize sweep montecarlo fmt edge cli)
     add_executable(test_${mod} tests/test_${mod}.c)
     target_include_directories(test_${mod} PRIVATE src)
     target_compile_options(test_${mod} PRIVATE

@@ -17,6 +17,8 @@
 #include "torquesize/select.h"
 #include "torquesize/sizing.h"
 #include "torquesize/sweep.h"
+#include "torquesize/montecarlo.h"
+#include "torquesize/regressor.h"
 #include "torquesize/status.h"
 #include "torquesize/trajectory.h"
 #include "torquesize/waypoints.h"

@@ -10,6 +10,7 @@ int ts_cmd_report(int argc, char** argv);
 int ts_cmd_optimize(int argc, char** argv);
 int ts_cmd_traj(int argc, char** argv);
 int ts_cmd_sweep(int argc, char** argv);
+int ts_cmd_montecarlo(int argc, char** argv);
 int ts_cmd_convert(int argc, char** argv);
 int ts_cmd_modes(int argc, char** argv);
 int ts_cmd_simulate(int argc, char** argv);

@@ -24,6 +24,7 @@ static const char* usage =
     "  traj SPEC           joint trajectory CSV from waypoints (quintic, trapezoidal, scurve, "
     "spline)\n"
     "  sweep MODEL TRAJ --vary PATH=START:STOP:STEP ...   what-if grid, one row per point\n"
+    "  montecarlo MODEL TRAJ --vary PATH=normal(M,SD)|uniform(LO,HI) ...   pass share of draws\n"
     "  convert MODEL       write a model (URDF) as model YAML\n"
     "  modes MODEL (TRAJ | --at POSE)   natural frequencies about the poses\n"
     "  simulate MODEL TORQUES.csv   forward dynamics: the motion the torques produce\n"
@@ -86,7 +87,7 @@ int main(int argc, char** argv) {
       {"select", ts_cmd_select}, {"report", ts_cmd_report},     {"optimize", ts_cmd_optimize},
       {"traj", ts_cmd_traj},     {"sweep", ts_cmd_sweep},       {"convert", ts_cmd_convert},
       {"modes", ts_cmd_modes},   {"simulate", ts_cmd_simulate}, {"stop", ts_cmd_stop},
-      {"worst", ts_cmd_worst}};
+      {"worst", ts_cmd_worst},   {"montecarlo", ts_cmd_montecarlo}};
   int rc = -1;
   for (size_t i = 0; i < sizeof cmds / sizeof cmds[0] && rc < 0; i++) {
     if (strcmp(cmd, cmds[i].name) == 0) rc = cmds[i].run(argc - 1, argv + 1);

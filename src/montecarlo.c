@@ -145,6 +145,7 @@ struct ts_mc {
   // fast path: the regressor, pi and torques of the model as given
   ts_regressor* reg;
   double *pi0, *tau_nom;
+  double max_speed[TS_MAX_DOF];  // max |qd| per joint over the trajectory
   // workers and the block's rows
   worker* workers;
   int nworkers;
@@ -218,6 +219,11 @@ static int fast_setup(ts_mc* s) {
   if (!ok) return -1;
   ts_reg_params(s->pi0, m);
   ts_reg_torques(s->reg, s->tau_nom, s->pi0);
+  for (size_t j = 0; j < (size_t)s->n; j++) {
+    double v = 0;
+    for (size_t k = 0; k < s->tr->ns; k++) v = fmax(v, fabs(s->tr->qd[k * (size_t)s->n + j]));
+    s->max_speed[j] = v;
+  }
   return 1;
 }
 
@@ -296,29 +302,50 @@ ts_status ts_mc_create(ts_mc** out, const ts_model* m, const ts_traj* tr, const 
 }
 
 // the metrics of the torque series w->tau (ns x n) as the sweep's fast path computes them: peak
-// |tau|, RMS by the trapezoid rule over the duration, max |qd| and the worst envelope use
+// |tau|, RMS by the trapezoid rule over the duration, max |qd| (the trajectory's, the same for
+// every draw) and the worst envelope use; samples outer, joints inner, so the series is read
+// once in order
 static void series_metrics(worker* w) {
   const ts_model* m = w->m;
-  const ts_traj* tr = w->s->tr;
+  const ts_mc* s = w->s;
+  const ts_traj* tr = s->tr;
   size_t n = (size_t)m->n, ns = tr->ns;
+  double pk[TS_MAX_DOF], integral[TS_MAX_DOF], prev[TS_MAX_DOF], env[TS_MAX_DOF];
+  int any_env = 0;
   for (size_t j = 0; j < n; j++) {
-    const ts_actuator* act = &m->joints[j].act;
-    double pk = 0, speed = 0, env = act->n_envelope > 0 ? 0 : NAN, integral = 0, prev = 0;
-    for (size_t k = 0; k < ns; k++) {
-      double tau = w->tau[k * n + j];
-      double at = fabs(tau), av = fabs(tr->qd[k * n + j]);
-      pk = fmax(pk, at);
-      speed = fmax(speed, av);
-      if (act->n_envelope > 0) env = fmax(env, ts_envelope_use(act, av, at));
-      double f = tau * tau;
-      if (k > 0) integral += 0.5 * (prev + f) * (tr->t[k] - tr->t[k - 1]);
-      prev = f;
+    pk[j] = integral[j] = 0;
+    env[j] = m->joints[j].act.n_envelope > 0 ? 0 : NAN;
+    any_env |= m->joints[j].act.n_envelope > 0;
+    prev[j] = w->tau[j] * w->tau[j];
+    pk[j] = fabs(w->tau[j]);
+  }
+  for (size_t k = 1; k < ns; k++) {
+    const double* tau = w->tau + k * n;
+    double h = 0.5 * (tr->t[k] - tr->t[k - 1]);
+    for (size_t j = 0; j < n; j++) {
+      double at = fabs(tau[j]), f = tau[j] * tau[j];
+      if (at > pk[j]) pk[j] = at;
+      integral[j] += (prev[j] + f) * h;
+      prev[j] = f;
     }
+  }
+  if (any_env) {
+    for (size_t k = 0; k < ns; k++) {
+      for (size_t j = 0; j < n; j++) {
+        const ts_actuator* act = &m->joints[j].act;
+        if (act->n_envelope == 0) continue;
+        double u = ts_envelope_use(act, fabs(tr->qd[k * n + j]), fabs(w->tau[k * n + j]));
+        if (u > env[j]) env[j] = u;
+      }
+    }
+  }
+  double T = tr->t[ns - 1] - tr->t[0];
+  for (size_t j = 0; j < n; j++) {
     memset(&w->jm[j], 0, sizeof w->jm[j]);
-    w->jm[j].peak = pk;
-    w->jm[j].rms = sqrt(integral / (tr->t[ns - 1] - tr->t[0]));
-    w->jm[j].max_speed = speed;
-    w->jm[j].envelope_util = env;
+    w->jm[j].peak = pk[j];
+    w->jm[j].rms = sqrt(integral[j] / T);
+    w->jm[j].max_speed = s->max_speed[j];
+    w->jm[j].envelope_util = env[j];
   }
 }
 

@@ -11,6 +11,7 @@
 #include "bench_mujoco.h"
 #include "cli.h"
 #include "cli_util.h"
+#include "torquesize/montecarlo.h"
 
 static const char* usage =
     "usage: torquesize bench [MODEL ...] [--samples N] [--repeat R] [--threads T] [--mjcf XML]\n"
@@ -24,7 +25,9 @@ static const char* usage =
     "tests/bench/<name>.xml) is also run through MuJoCo when the build has it: the torques are\n"
     "checked to agree (1e-9 relative), then both are timed on the rigid-body model (no rotor,\n"
     "friction or springs, which MuJoCo's routes leave out). Without MODEL it ends with the\n"
-    "check of a 3000-sample cycle of the UR5e, lumped and with data/ur5e_drives.yaml.\n";
+    "check of a 3000-sample cycle of the UR5e, lumped and with data/ur5e_drives.yaml, and a\n"
+    "montecarlo study of 10 N draws over it (three inertial variables, every core; us/trajectory\n"
+    "is per draw).\n";
 
 // uniform in [lo, hi) from a 64-bit LCG (deterministic states, same on every machine)
 static double uniform(uint64_t* s, double lo, double hi) {
@@ -387,7 +390,13 @@ static double run_check(const ts_model* m, ts_dyn_ws* w, ts_metrics* acc, const 
 
 // the UR5e's check over ns random states, lumped and with data/ur5e_drives.yaml; each run of one
 // is timed next to one of the other, the ratio is the median of the runs' ratios
-static int bench_check(size_t ns, int repeat) {
+// a row of a study: counted by nobody (the bench times the study alone)
+static int mc_count(void* ctx, const ts_mc_row* row) {
+  (void)ctx, (void)row;
+  return 0;
+}
+
+static int bench_check(size_t ns, int repeat, size_t mc_draws) {
   char err[1024], mp[1024], op[1024];
   FILE* probe = fopen(TS_DATA_DIR "/ur5e.yaml", "r");
   const char* dir = probe ? TS_DATA_DIR : TS_INSTALL_DATA_DIR;
@@ -462,6 +471,30 @@ static int bench_check(size_t ns, int repeat) {
       print_row("ur5e", full->n, "stop search, all cores", rs[repeat / 2], nst, note);
     }
     free(rs);
+  }
+  {
+    // a Monte Carlo study of the lumped arm over the same states on every core: payload mass,
+    // its COM and a link mass uncertain, the regressor fast path (montecarlo.h)
+    static const char* vary[] = {"payload.mass=normal(4,1)",
+                                 "wrist_3_joint.link.com[2]=normal(0.03,0.01)",
+                                 "elbow_joint.link.mass=normal(2.846,0.2)"};
+    ts_mc_var v[3];
+    int ok = 1;
+    for (int i = 0; i < 3 && ok; i++)
+      ok = ts_mc_var_parse(&v[i], lumped, vary[i], NULL, 0) == TS_OK;
+    ts_mc_settings set = ts_mc_default_settings();
+    set.draws = mc_draws;
+    set.margin = 0.1;
+    ts_mc* mc = NULL;
+    double t0 = ts_cli_now();
+    if (ok && ts_mc_create(&mc, lumped, tr, v, 3, &set, NULL, 0) == TS_OK &&
+        ts_mc_run(mc, mc_count, NULL, NULL, NULL, 0) == TS_OK) {
+      double s = ts_cli_now() - t0;
+      snprintf(note, sizeof note, "%zu draws%s, %.2f s in all", mc_draws,
+               ts_mc_is_fast(mc) ? " (regressor)" : "", s);
+      print_row("ur5e", lumped->n, "montecarlo, all cores", s / (double)mc_draws, ns, note);
+    }
+    ts_mc_destroy(mc);
   }
 done:
   free(runs);
@@ -543,6 +576,6 @@ int ts_cmd_bench(int argc, char** argv) {
     if (rc != TS_EXIT_OK) return rc;
   }
   // the drive trains' cost in a check: a 3000-sample cycle of the 6-DoF UR5e
-  if (defaulted) return bench_check(3000, (int)repeat);
+  if (defaulted) return bench_check(3000, (int)repeat, 10 * (size_t)samples);
   return TS_EXIT_OK;
 }

@@ -198,6 +198,11 @@ if(TS_BUILD_TESTS)
       add_test(NAME ${mod}.${case} COMMAND test_${mod} ${case})
     endforeach()
   endforeach()
+  # a one-node Slurm runs tests/slurm/job.sh as a 4-task array: the merged shards must equal the
+  # unsharded sweep and study byte for byte (skipped, exit 77, without slurm-wlm, munge or root)
+  add_test(NAME slurm.array COMMAND bash tests/slurm_array.sh ${CMAKE_CURRENT_BINARY_DIR}
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(slurm.array PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RESOURCE_LOCK slurm)
   # the fuzz harnesses' regression inputs and seed corpora, replayed without libFuzzer
   include(tests/fuzz/replay.cmake)
   # the README's library example

@@ -10,8 +10,9 @@ cd "$(dirname "$0")/.."
 
 PKGS="build-essential cmake pkg-config libfyaml-dev libfmt-dev libfast-float-dev libmujoco-dev libplplot-dev plplot-driver-cairo libcmocka-dev libnlopt-dev libxml2-dev liblapacke-dev"
 # the tests also run every command under valgrind and the fuzz harnesses (clang's libFuzzer)
-# and print a report to PDF with headless Chromium, reading its text back with pdftotext
-[ "${1:-demo}" = test ] && PKGS="$PKGS valgrind clang-14 libclang-rt-14-dev chromium poppler-utils"
+# and print a report to PDF with headless Chromium, reading its text back with pdftotext; a
+# one-node Slurm (slurm-wlm, munge) runs the sharded sweep and study as a job array
+[ "${1:-demo}" = test ] && PKGS="$PKGS valgrind clang-14 libclang-rt-14-dev chromium poppler-utils slurm-wlm munge"
 missing=""
 for p in $PKGS; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"

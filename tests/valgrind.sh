@@ -34,6 +34,8 @@ run optimize optimize data/planar2r_point.yaml trajectories/planar2r_pick_place_
   --design data/planar2r_design.yaml -o "$out/o.yaml"
 run traj traj trajectories/planar2r_pick_place.yaml -o "$out/w.csv"
 run sweep sweep "$p" "$c" --vary payload.mass=0:2:0.5 --threads 2 -o "$out/sw.csv" --plot "$out/sw.svg"
+run montecarlo montecarlo "$p" "$c" --vary 'payload.mass=normal(2,0.5)' --vary 'j3.link.com[0]=uniform(-0.05,0.05)' --draws 20 --threads 2 -o "$out/mc.csv" --json
+run montecarlo-merge montecarlo --merge "$out/mc.csv" -o "$out/mc2.csv"
 run convert convert data/ur5e.urdf --effort-as continuous -o "$out/x.yaml"
 run convert-urdf convert data/panda.urdf -o "$out/p.yaml"
 u=data/ur5e.yaml

@@ -371,6 +371,43 @@ static void fast_matches_full(void** state) {
   ts_model_destroy(m);
 }
 
+// the regressor path only where every variable is inertial: friction, a limit or a length take
+// the full dynamics, and so does a model with a drive train
+static void fast_path_choice(void** state) {
+  (void)state;
+  ts_model* m = load_model("data/ur5e.yaml");
+  ts_traj* tr = load_traj("trajectories/ur5e_pick_place.csv", m);
+  static const struct {
+    const char* a;
+    const char* b;
+    int fast;
+  } cases[] = {
+      {"payload.mass=normal(3,1)", "payload.com[2]=uniform(0,0.1)", 1},
+      {"elbow_joint.link.inertia[0]=uniform(0.003,0.005)",
+       "wrist_1_joint.actuator.mass=normal(1,0.1)", 1},
+      {"payload.mass=normal(3,1)", "elbow_joint.friction.viscous=uniform(0,2)", 0},
+      {"payload.mass=normal(3,1)", "elbow_joint.actuator.peak=normal(150,5)", 0},
+      {"payload.mass=normal(3,1)", "elbow_joint.length=uniform(0.38,0.4)", 0},
+  };
+  for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+    ts_mc_var v[2];
+    char err[512];
+    if (ts_mc_var_parse(&v[0], m, cases[i].a, err, sizeof err) != TS_OK ||
+        ts_mc_var_parse(&v[1], m, cases[i].b, err, sizeof err) != TS_OK) {
+      fail_msg("%s", err);
+    }
+    ts_mc_settings set = ts_mc_default_settings();
+    set.draws = 4;
+    ts_mc* mc = NULL;
+    assert_int_equal(ts_mc_create(&mc, m, tr, v, 2, &set, err, sizeof err), TS_OK);
+    if (ts_mc_is_fast(mc) != cases[i].fast)
+      fail_msg("%s, %s: fast %d", cases[i].a, cases[i].b, !cases[i].fast);
+    ts_mc_destroy(mc);
+  }
+  ts_traj_destroy(tr);
+  ts_model_destroy(m);
+}
+
 // the generator: values in (0, 1) and the first two moments of the normal
 static void generator(void** state) {
   (void)state;
@@ -510,6 +547,7 @@ static const struct CMUnitTest tests[] = {
     cmocka_unit_test(held_negative_mass_refused),
     cmocka_unit_test(determinism),
     cmocka_unit_test(fast_matches_full),
+    cmocka_unit_test(fast_path_choice),
     cmocka_unit_test(generator),
     cmocka_unit_test(rules),
     cmocka_unit_test_setup_teardown(cli_shards_merge, setup, teardown),

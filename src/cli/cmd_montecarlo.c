@@ -66,6 +66,15 @@ static void put_double(FILE* f, double x) {
   fputs(b, f);
 }
 
+// a JSON number, null for NAN
+static void put_json(FILE* f, double x) {
+  if (isnan(x)) {
+    fputs("null", f);
+  } else {
+    put_double(f, x);
+  }
+}
+
 // the names of the columns: variables (nv) and joints (n)
 typedef struct names {
   int nv, n;
@@ -109,9 +118,9 @@ static void print_summary(FILE* f, const names* N, const ts_mc_stats* st, const 
   if (json) {
     fprintf(f, "{\n  \"draws\": %zu,\n  \"passed\": %zu,\n  \"refused\": %zu,\n", st->draws,
             st->passed, st->refused);
-    fputs("  \"share\": ", f), put_double(f, st->share);
-    fputs(",\n  \"ci95\": [", f), put_double(f, st->ci_lo), fputs(", ", f);
-    put_double(f, st->ci_hi);
+    fputs("  \"share\": ", f), put_json(f, st->share);
+    fputs(",\n  \"ci95\": [", f), put_json(f, st->ci_lo), fputs(", ", f);
+    put_json(f, st->ci_hi);
     fputs("],\n  \"quantile_p\": [", f);
     for (int k = 0; k < TS_MC_NQ; k++) fputs(k ? ", " : "", f), put_double(f, qp[k]);
     fputs("],\n  \"util_quantiles\": {", f);
@@ -120,10 +129,7 @@ static void print_summary(FILE* f, const names* N, const ts_mc_stats* st, const 
       for (int k = 0; k < TS_MC_NQ; k++) {
         double q = st->quantile[j][k];
         fputs(k ? ", " : "", f);
-        if (isnan(q))
-          fputs("null", f);
-        else
-          put_double(f, q);
+        put_json(f, q);
       }
       fputc(']', f);
     }
@@ -137,7 +143,7 @@ static void print_summary(FILE* f, const names* N, const ts_mc_stats* st, const 
       fprintf(f, ", \"joint\": \"%s\", \"values\": {", N->joint[j]);
       for (int i = 0; i < N->nv; i++) {
         fprintf(f, "%s\"%s\": ", i ? ", " : "", N->var[i]);
-        put_double(f, r.values[i]);
+        put_json(f, r.values[i]);
       }
       fputs("}}", f);
     }

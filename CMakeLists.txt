@@ -78,6 +78,8 @@ set(TS_SOURCES
   src/waypoints.c
   src/ik.c
   src/sweep.c
+  src/regressor.c
+  src/montecarlo.c
   src/report_json.c
   src/report.c
   src/plot.c
@@ -130,6 +132,7 @@ add_executable(torquesize_cli
   src/cli/cmd_stop.c
   src/cli/cmd_worst.c
   src/cli/cmd_sweep.c
+  src/cli/cmd_montecarlo.c
   src/cli/fmt_double.cc
   src/cli/bench_mujoco.c
 )
@@ -173,7 +176,7 @@ if(TS_BUILD_TESTS)
   enable_testing()
   pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
   # one executable per module; one CTest entry per cmocka case (found in the source)
-  foreach(mod model model_write geometry urdf urdf_data trajectory waypoints ik dynamics external sizing drivetrain drivetrain_yaml modes forward simulate stop worst catalog select select_parts plot optimize sweep fmt edge cli)
+  foreach(mod model model_write geometry urdf urdf_data trajectory waypoints ik dynamics external sizing drivetrain drivetrain_yaml modes forward simulate stop worst catalog select select_parts plot optimize sweep montecarlo fmt edge cli)
     add_executable(test_${mod} tests/test_${mod}.c)
     target_include_directories(test_${mod} PRIVATE src)
     target_compile_options(test_${mod} PRIVATE
@@ -197,6 +200,11 @@ if(TS_BUILD_TESTS)
       add_test(NAME ${mod}.${case} COMMAND test_${mod} ${case})
     endforeach()
   endforeach()
+  # a one-node Slurm runs tests/slurm/job.sh as a 4-task array: the merged shards must equal the
+  # unsharded sweep and study byte for byte (skipped, exit 77, without slurm-wlm, munge or root)
+  add_test(NAME slurm.array COMMAND bash tests/slurm_array.sh ${CMAKE_CURRENT_BINARY_DIR}
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(slurm.array PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RESOURCE_LOCK slurm)
   # the fuzz harnesses' regression inputs and seed corpora, replayed without libFuzzer
   include(tests/fuzz/replay.cmake)
   # the README's library example

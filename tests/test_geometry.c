@@ -530,33 +530,53 @@ static void min_mass_stops_at_stiffness(void** state) {
 }
 
 // the README's design example prints what the README shows, warns of nothing (tubes follow their
-// dimensions by definition), writes a model that passes check with the margin, and modes finds the
-// 9 Hz and the 2.5 mm in it
+// dimensions by definition), writes a model whose re-solved task passes check with the margin and
+// meets every task point to 1e-9 m, and modes finds the 10.75 Hz and the 2.5 mm in it
 static void readme_design_example(void** state) {
   (void)state;
   const char* S = TS_SOURCE_DIR;
   assert_int_equal(run("%s optimize %s/data/planar2r_tube.yaml "
-                       "%s/trajectories/planar2r_pick_place_200hz.csv --design "
+                       "%s/trajectories/planar2r_tube_task.yaml --design "
                        "%s/data/planar2r_tube_design.yaml -o light.yaml",
                        TS_CLI, S, S, S),
                    0);
   assert_prints_readme_block(
       slurp("stdout.txt"),
-      readme_block("  --design data/planar2r_tube_design.yaml -o planar2r_tube_light.yaml\n"), 15);
+      readme_block("  --design data/planar2r_tube_design.yaml -o planar2r_tube_light.yaml\n"), 17);
   assert_true(strstr(slurp("stderr.txt"), "warning") == NULL);
-  assert_int_equal(run("%s check light.yaml %s/trajectories/planar2r_pick_place_200hz.csv "
-                       "--margin 0.1",
-                       TS_CLI, S),
-                   0);
   assert_int_equal(
-      run("%s modes light.yaml %s/trajectories/planar2r_pick_place_200hz.csv --min-frequency 8.999",
-          TS_CLI, S),
+      run("%s traj %s/trajectories/planar2r_tube_task.yaml --model light.yaml -o t.csv", TS_CLI, S),
       0);
+  assert_int_equal(run("%s check light.yaml t.csv --margin 0.1", TS_CLI), 0);
+  assert_int_equal(run("%s modes light.yaml t.csv --min-frequency 9", TS_CLI), 0);
   const char* out = slurp("stdout.txt");
-  assert_non_null(strstr(out, "   1             9         1.3"));
-  assert_non_null(strstr(out,
-                         "static deflection of the tool at t = 1.12 s: 2.5 mm (gears 1.166 mm, "
-                         "tubes 1.35 mm)"));
+  assert_non_null(strstr(out, "   1         10.75         1.3"));
+  assert_non_null(strstr(out, ": 2.5 mm (gears 1.152 mm, tubes 1.348 mm)"));
+  // the task held: the tool at the waypoint times is at the task's points
+  ts_model* m = NULL;
+  ts_traj* tr = NULL;
+  char err[512], mp[300], tp[300];
+  snprintf(mp, sizeof mp, "%s/light.yaml", dir);
+  snprintf(tp, sizeof tp, "%s/t.csv", dir);
+  if (ts_model_load(&m, mp, err, sizeof err) != TS_OK) fail_msg("%s", err);
+  if (ts_traj_load(&tr, tp, m, err, sizeof err) != TS_OK) fail_msg("%s", err);
+  static const double pts[9][3] = {{0.95, 0.15}, {1.2, -0.35}, {1.2, -0.6},
+                                   {1.2, -0.6},  {1.2, -0.35}, {0.55, -0.95},
+                                   {0.55, -1.2}, {0.55, -1.2}, {0.95, 0.15}};
+  static const double times[9] = {0, 0.8, 1.3, 1.6, 2.1, 3.0, 3.5, 3.8, 5.0};
+  ts_dyn_ws* w = ts_dyn_ws_create(m);
+  for (int i = 0; i < 9; i++) {
+    size_t k = (size_t)lround(times[i] * 200);
+    assert_close(tr->t[k], times[i], 1e-12);
+    double p[3];
+    ts_dyn_link_pose(m, w, NULL, p, 2, tr->q + 2 * k);
+    if (!(fabs(p[0] - pts[i][0]) < 1e-9 && fabs(p[1] - pts[i][1]) < 1e-9 && fabs(p[2]) < 1e-9)) {
+      fail_msg("waypoint %d: the tool is at (%.12g, %.12g, %.12g)", i + 1, p[0], p[1], p[2]);
+    }
+  }
+  ts_dyn_ws_destroy(w);
+  ts_traj_destroy(tr);
+  ts_model_destroy(m);
 }
 
 // a length or mass variable of a link given by mass, COM and inertia is named in a warning, by

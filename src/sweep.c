@@ -2,6 +2,8 @@
 #define _POSIX_C_SOURCE 200809L  // sysconf, pthreads
 #include "torquesize/sweep.h"
 
+#include "torquesize/ik.h"
+
 #include <errno.h>
 #include <math.h>
 #include <stddef.h>
@@ -142,6 +144,8 @@ typedef struct worker {
   ts_dyn_ws* w;
   ts_metrics* acc;
   ts_traj* tr;  // scaled copy of the trajectory (speed axis only), else NULL
+  ts_task* task;     // the Cartesian task (settings.task), this thread's, else NULL
+  ts_traj* ttraj;    // the task solved for the point
   ts_joint_metrics* jm;
   ts_joint_check* jc;
   size_t first;                // block rows first, first + stride, ... < nrows
@@ -154,6 +158,7 @@ typedef struct worker {
 struct ts_sweep {
   ts_model* base;
   const ts_traj* tr;
+  double* task_q;  // (task) the base design's joint waypoints, every point's IK seeds
   int naxes, n;
   ts_sweep_axis axes[TS_SWEEP_AXIS_MAX];
   ts_sweep_settings set;
@@ -238,7 +243,7 @@ static int fast_setup(ts_sweep* s) {
 int ts_sweep_is_fast(const ts_sweep* s) { return s->tau0 != NULL; }
 
 ts_sweep_settings ts_sweep_default_settings(void) {
-  ts_sweep_settings s = {TS_METHOD_LE, NULL, 0.0, 0, 256, 0, 1, 1};
+  ts_sweep_settings s = {TS_METHOD_LE, NULL, 0.0, 0, 256, 0, 1, 1, NULL};
   return s;
 }
 
@@ -247,13 +252,15 @@ static void worker_free(worker* w) {
   ts_dyn_ws_destroy(w->w);
   ts_metrics_destroy(w->acc);
   ts_traj_destroy(w->tr);
+  ts_task_destroy(w->task);
+  ts_traj_destroy(w->ttraj);
   free(w->jm);
   free(w->jc);
 }
 
 void ts_sweep_destroy(ts_sweep* s) {
   if (!s) return;
-  free(s->tau0), free(s->g), free(s->x0);
+  free(s->tau0), free(s->g), free(s->x0), free(s->task_q);
   for (int i = 0; s->workers && i < s->nworkers; i++) worker_free(&s->workers[i]);
   free(s->workers);
   ts_model_destroy(s->base);
@@ -367,6 +374,38 @@ ts_status ts_sweep_create(ts_sweep** out, const ts_model* m, const ts_traj* tr,
     ts_sweep_destroy(s);
     return TS_ERR_NOMEM;
   }
+  if (set.task && !s->tau0) {
+    // every thread its own task; the base design's solution seeds every point
+    const ts_waypoints* sp = set.task;
+    ts_status st = TS_OK;
+    if (sp->profile != TS_WP_QUINTIC && sp->profile != TS_WP_SPLINE) {
+      set_err(err, err_sz,
+              "%s: a sweep holds a Cartesian task with a timed profile (quintic or spline), whose "
+              "samples do not change with the design",
+              sp->source ? sp->source : "task");
+      ts_sweep_destroy(s);
+      return TS_ERR_INPUT;
+    }
+    for (int i = 0; st == TS_OK && i < s->nworkers; i++) {
+      worker* w = &s->workers[i];
+      st = ts_task_create(&w->task, sp, m, err, err_sz);
+      if (st == TS_OK) st = ts_task_solve(w->task, m, &w->ttraj, err, err_sz);
+      if (st == TS_OK && (w->ttraj->ns != tr->ns || w->ttraj->ndof != tr->ndof)) {
+        set_err(err, err_sz, "the trajectory given is not the task's for the model");
+        st = TS_ERR_USAGE;
+      }
+      if (st == TS_OK && i == 0) {
+        size_t nq = (size_t)sp->nw * (size_t)sp->ndof;
+        s->task_q = malloc(nq * sizeof *s->task_q);
+        if (!s->task_q) st = TS_ERR_NOMEM;
+        if (s->task_q) memcpy(s->task_q, ts_task_q(w->task), nq * sizeof *s->task_q);
+      }
+    }
+    if (st != TS_OK) {
+      ts_sweep_destroy(s);
+      return st;
+    }
+  }
   *out = s;
   return TS_OK;
 }
@@ -459,12 +498,11 @@ static void eval_point(worker* w, size_t index, size_t b) {
   (void)ts_model_assign(w->m, s->base);
   const ts_traj* tr = s->tr;
   char err[512] = "";
-  int refused = 0;
+  int refused = 0, speed = -1;
   for (int i = 0; i < na && !refused; i++) {
     const ts_sweep_axis* a = &s->axes[i];
     if (a->is_speed) {
-      ts_traj_copy_scaled(w->tr, tr, v[i]);
-      tr = w->tr;
+      speed = i;
     } else if (ts_path_set(w->m, &a->path, v[i]) != TS_OK) {
       snprintf(err, sizeof err, "%s = %.17g is refused", a->path.text, v[i]);
       refused = 1;
@@ -474,6 +512,21 @@ static void eval_point(worker* w, size_t index, size_t b) {
   if (!refused && ts_model_update(w->m, uerr, sizeof uerr) != TS_OK) {
     snprintf(err, sizeof err, "point %zu: %s", index, uerr);
     refused = 1;
+  }
+  if (!refused && w->task) {
+    // the task held: solved again for this point, seeded from the base design's solution (so
+    // that a row does not depend on what this thread solved before)
+    ts_task_seed(w->task, s->task_q);
+    if (ts_task_solve(w->task, w->m, &w->ttraj, uerr, sizeof uerr) != TS_OK) {
+      snprintf(err, sizeof err, "point %zu: %s", index, uerr);
+      refused = 1;
+    } else {
+      tr = w->ttraj;
+    }
+  }
+  if (!refused && speed >= 0) {
+    ts_traj_copy_scaled(w->tr, tr, v[speed]);
+    tr = w->tr;
   }
   int pass = 0;
   if (!refused) {

@@ -127,6 +127,6 @@ cmp "$scratch/one/sweep-0.csv" "$scratch/out/sweep.csv" || fail=1
 cmp "$scratch/one/mc-0.csv" "$scratch/out/mc.csv" || fail=1
 cmp "$scratch/one/mc.txt" "$scratch/out/mc.txt" || fail=1
 cmp "$scratch/one/direct.txt" "$scratch/out/mc.txt" || fail=1
-[ "$(wc -l < "$scratch/out/sweep.csv")" -eq 403 ] || { echo "FAIL: the sweep has not 402 rows" >&2; fail=1; }
+[ "$(wc -l < "$scratch/out/sweep.csv")" -eq 244 ] || { echo "FAIL: the sweep has not 243 rows" >&2; fail=1; }
 [ $fail -eq 0 ] && echo "the sharded sweep and study equal the unsharded ones byte for byte"
 exit $fail

@@ -613,6 +613,48 @@ static void scaling_rules_warn(void** state) {
                          "com and inertia: its COM moves along the segment"));
 }
 
+// a sweep over the lengths holds the Cartesian task: a design too short for a point is refused
+// with the waypoint and the distance it misses by, one and two threads agree byte for byte, and
+// a row's peak is the one `check` finds on the task solved for that design by `traj --model`
+static void sweep_holds_the_task(void** state) {
+  (void)state;
+  const char* S = TS_SOURCE_DIR;
+  for (int t = 1; t <= 2; t++) {
+    assert_int_equal(
+        run("%s sweep %s/data/planar2r_tube.yaml %s/trajectories/planar2r_tube_task.yaml "
+            "--vary shoulder.length=0.7:0.9:0.1 --vary elbow.length=0.5:0.7:0.1 "
+            "--threads %d -o s%d.csv",
+            TS_CLI, S, S, t, t),
+        0);
+  }
+  assert_non_null(strstr(slurp("stderr.txt"), "refused 3 of 9 points"));
+  assert_non_null(strstr(slurp("stderr.txt"),
+                         "waypoint 2: the tool pose is unreachable: it misses "
+                         "by 0.05 m"));
+  assert_int_equal(run("cmp s1.csv s2.csv"), 0);
+  char* tab = strdup(slurp("s1.csv"));  // slurp's buffer is reused
+  assert_non_null(strstr(tab, "\n0.7,0.5,nan,nan,nan,nan,nan,nan,0\n"));
+  // the design (0.9, 0.6) by hand: its model, its task, check
+  assert_int_equal(run("sed 's/a: 1.0,/a: 0.9,/; s/a: 0.8,/a: 0.6,/' %s/data/planar2r_tube.yaml > "
+                       "m.yaml && %s traj %s/trajectories/planar2r_tube_task.yaml --model m.yaml "
+                       "-o t.csv && %s check m.yaml t.csv --json c.json",
+                       S, TS_CLI, S, TS_CLI),
+                   0);
+  const char* c = slurp("c.json");
+  const char* pk = strstr(c, "\"peak\":");
+  assert_non_null(pk);
+  double want = strtod(pk + 7, NULL);
+  const char* row = strstr(tab, "\n0.9,0.6");
+  if (!row) row = strstr(tab, "\n0.9000000000000001,0.6");
+  if (!row) row = strstr(tab, "\n0.8999999999999999,0.6");
+  assert_non_null(row);
+  const char* p = strchr(row + 1, ',');
+  p = strchr(p + 1, ',');
+  double got = strtod(p + 1, NULL);  // peak.shoulder
+  assert_close(got, want, 1e-9);
+  free(tab);
+}
+
 static const struct CMUnitTest tests[] = {
     cmocka_unit_test(tube_mass_and_inertia),
     cmocka_unit_test(tube_solid_bar_and_custom_material),
@@ -629,6 +671,7 @@ static const struct CMUnitTest tests[] = {
     cmocka_unit_test(min_mass_stops_at_stiffness),
     cmocka_unit_test_setup_teardown(readme_design_example, setup, teardown),
     cmocka_unit_test_setup_teardown(scaling_rules_warn, setup, teardown),
+    cmocka_unit_test_setup_teardown(sweep_holds_the_task, setup, teardown),
 };
 
 TS_TEST_MAIN(tests)

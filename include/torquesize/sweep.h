@@ -41,6 +41,7 @@
 #include "torquesize/sizing.h"
 #include "torquesize/status.h"
 #include "torquesize/trajectory.h"
+#include "torquesize/waypoints.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -79,6 +80,11 @@ typedef struct ts_sweep_settings {
   size_t block;             // points per block; 0: 256
   size_t shard_k, shard_n;  // shard_n = 1 (default): every point
   int fast;                 // 1 (default): use the linear fast path when every axis allows it
+  const ts_waypoints* task;  // a Cartesian task (ik.h) held fixed, or NULL: every point solves
+                             // the joint trajectory again (seeded from the base design's
+                             // solution); tr must then be the task solved for m, and the
+                             // profile timed (quintic, spline). A point whose pose is unreachable
+                             // is refused. With only mass axes the fast path keeps tr. Borrowed.
 } ts_sweep_settings;
 
 TS_API ts_sweep_settings ts_sweep_default_settings(void);

@@ -275,6 +275,7 @@ int ts_cmd_sweep(int argc, char** argv) {
 
   ts_model* m = NULL;
   ts_traj* tr = NULL;
+  ts_waypoints* task = NULL;
   ts_budget* budget = NULL;
   ts_sweep* sw = NULL;
   ts_sweep_axis axes[TS_SWEEP_AXIS_MAX];
@@ -303,7 +304,8 @@ int ts_cmd_sweep(int argc, char** argv) {
   if ((rc = ts_cli_load_budget(&budget, budget_path, m)) != TS_EXIT_OK) goto done;
   set.budget = budget;
   set.margin = ts_cli_margin(&o, budget);
-  ts_status st = ts_traj_load(&tr, pos[1], m, err, sizeof err);
+  // TRAJ: a CSV, or a waypoint spec whose Cartesian waypoints are a task held at every point
+  ts_status st = ts_cli_load_traj_or_task(&tr, &task, pos[1], m, err, sizeof err);
   if (st != TS_OK) {
     fprintf(stderr, "%s\n", err);
     rc = ts_cli_exit_code(st);
@@ -314,6 +316,7 @@ int ts_cmd_sweep(int argc, char** argv) {
     rc = TS_EXIT_INPUT;
     goto done;
   }
+  set.task = task;
   st = ts_sweep_create(&sw, m, tr, axes, naxes, &set, err, sizeof err);
   if (st != TS_OK) {
     if (st == TS_ERR_NOMEM) {
@@ -390,6 +393,7 @@ done:
   if (out_open) ts_out_abort(&out);
   ts_sweep_destroy(sw);
   ts_traj_destroy(tr);
+  ts_waypoints_destroy(task);
   ts_budget_destroy(budget);
   ts_model_destroy(m);
   free(vary);

@@ -12,8 +12,8 @@
 #include "torquesize/stiffness.h"
 #include "yaml_doc.h"
 
-static const char* const k_objective_names[TS_OBJ_COUNT] = {"min_peak_utilization", "min_mass",
-                                                            "max_reach", "max_payload"};
+static const char* const k_objective_names[TS_OBJ_COUNT] = {
+    "min_peak_utilization", "min_mass", "max_reach", "max_payload", "min_max_utilization"};
 static const char* const k_algorithm_names[TS_ALG_COUNT] = {"cobyla", "slsqp", "mma", "isres"};
 
 const char* ts_opt_objective_name(ts_opt_objective o) {
@@ -449,11 +449,15 @@ struct ts_opt {
   int nu;           // NLopt variables: nv, plus t for the epigraph
   int epi;          // 1 when the epigraph variable t is in use (gradient methods, peak utilisation)
   int ncon;         // named constraints
-  int nepi;         // epigraph constraints peak_j / limit_j - t (joints with a peak limit)
+  int nepi;         // epigraph entries util_e - t: per joint its peak (min_peak_utilization) or
+                    // every limit (min_max_utilization)
   int ng;           // ncon + nepi
   con_def* def;     // (ncon)
-  int* peak_joint;  // (nepi) joints with a peak limit
-  double* util;     // (nepi) their peak utilisation at the last evaluation
+  int* ep_joint;    // (nepi) the joint of each epigraph entry
+  int* ep_limit;    // (nepi) and its limit
+  double* util;     // (nepi) their utilisation at the last evaluation
+  ts_joint_check* jc;  // (n) the limits checked at the last evaluation
+  double* md;          // (n) the mass matrix's diagonal at a sample (the drive trains use it)
   double fsign;     // +1 to minimise, -1 to maximise
   double fscale;    // |objective| at the start (1 when that is 0)
 
@@ -495,8 +499,11 @@ void ts_opt_destroy(ts_opt* o) {
   free(o->jm);
   free(o->mwork);
   free(o->def);
-  free(o->peak_joint);
+  free(o->ep_joint);
+  free(o->ep_limit);
   free(o->util);
+  free(o->jc);
+  free(o->md);
   free(o->x);
   free(o->G);
   free(o->con);
@@ -550,10 +557,13 @@ static int eval_design(ts_opt* o, const double* x, double* fnat, double* G, ts_o
       const double *q = tr->q + k * n, *qd = tr->qd + k * n, *qdd = tr->qdd + k * n;
       ts_dyn_inverse_ext(w, o->ws, o->s.method, o->tau, o->terms, q, qd, qdd,
                          tr->wrench ? tr->wrench + 6 * k : NULL);
-      ts_metrics_add_ext(o->acc, tr->t[k], q, qd, qdd, o->tau, o->terms, NULL,
+      ts_dyn_mass_diag(w, o->ws, o->md, q);
+      ts_metrics_add_ext(o->acc, tr->t[k], q, qd, qdd, o->tau, o->terms, o->md,
                          tr->wrench ? tr->wrench + 6 * k : NULL);
     }
     ok = ts_metrics_result(o->acc, o->jm, NULL) == TS_OK;
+    // every limit as `check` tests it (the lumped actuator's and the drive train's)
+    if (ok) (void)ts_check_limits(w, NULL, d->margin, o->jm, o->jc);
     // the lowest natural frequency over the poses (free and unstable modes count as 0)
     o->fmin = INFINITY;
     // (a singular M, a joint that moves nothing, counts as 0 too)
@@ -587,12 +597,13 @@ static int eval_design(ts_opt* o, const double* x, double* fnat, double* G, ts_o
   }
   double umax = 0;
   for (int e = 0; e < o->nepi; e++) {
-    int i = o->peak_joint[e];
-    o->util[e] = o->jm[i].peak / w->joints[i].act.peak;
+    double u = o->jc[o->ep_joint[e]].util[o->ep_limit[e]];
+    o->util[e] = isfinite(u) ? u : BIG;
     if (e == 0 || o->util[e] > umax) umax = o->util[e];
   }
   switch (d->objective) {
-    case TS_OBJ_MIN_PEAK_UTILIZATION: *fnat = umax; break;
+    case TS_OBJ_MIN_PEAK_UTILIZATION:
+    case TS_OBJ_MIN_MAX_UTILIZATION: *fnat = umax; break;
     case TS_OBJ_MIN_MASS: *fnat = mass; break;
     case TS_OBJ_MAX_REACH: *fnat = reach; break;
     default: *fnat = w->payload.mass; break;
@@ -616,16 +627,17 @@ static int eval_design(ts_opt* o, const double* x, double* fnat, double* G, ts_o
     } else if (c->joint == CON_DEFL) {
       value = o->dmax, limit = bound = d->deflection_max;
       excess = value - bound;
-    } else {
-      const ts_joint_metrics* jm = &o->jm[c->joint];
-      const ts_actuator* a = &w->joints[c->joint].act;
-      switch (c->limit) {
-        case TS_LIMIT_PEAK: value = jm->peak, limit = a->peak; break;
-        case TS_LIMIT_CONTINUOUS: value = jm->rms, limit = a->continuous; break;
-        case TS_LIMIT_SPEED: value = jm->max_speed, limit = a->max_speed; break;
-        default: value = jm->envelope_util, limit = 1.0; break;
-      }
+    } else if (c->limit <= TS_LIMIT_ENVELOPE) {
+      // the lumped actuator's: value <= (1 - margin) limit in the value's unit
+      const ts_joint_check* jc = &o->jc[c->joint];
+      value = jc->value[c->limit], limit = jc->limit[c->limit];
       bound = (1.0 - d->margin) * limit;
+      excess = value - bound;
+    } else {
+      // a drive-train check, as a utilisation: util <= 1 - margin (the gear's life and the
+      // winding's temperature are not ratios of value to limit)
+      value = o->jc[c->joint].util[c->limit], limit = 1.0;
+      bound = 1.0 - d->margin;
       excess = value - bound;
     }
     double g = excess / limit;
@@ -751,6 +763,24 @@ static void nl_constraints(unsigned m, double* res, unsigned n, const double* u,
 
 static size_t alloc_count(size_t n) { return n > 0 ? n : 1; }
 
+// the limits check finds for the work model (the start design) over tr, into o->jc; 0, or -1
+// when a metric is not finite
+static int base_limits(ts_opt* o, const ts_traj* tr) {
+  ts_model* w = o->work;
+  size_t n = (size_t)w->n;
+  ts_metrics_reset(o->acc);
+  for (size_t k = 0; k < tr->ns; k++) {
+    const double *q = tr->q + k * n, *qd = tr->qd + k * n, *qdd = tr->qdd + k * n;
+    const double* wr = tr->wrench ? tr->wrench + 6 * k : NULL;
+    ts_dyn_inverse_ext(w, o->ws, o->s.method, o->tau, o->terms, q, qd, qdd, wr);
+    ts_dyn_mass_diag(w, o->ws, o->md, q);
+    ts_metrics_add_ext(o->acc, tr->t[k], q, qd, qdd, o->tau, o->terms, o->md, wr);
+  }
+  if (ts_metrics_result(o->acc, o->jm, NULL) != TS_OK) return -1;
+  (void)ts_check_limits(w, NULL, o->d->margin, o->jm, o->jc);
+  return 0;
+}
+
 static ts_status opt_create(ts_opt** out, const ts_model* m, const ts_traj* tr, ts_task* task,
                             ts_traj* ttraj, double speed, const ts_design* d,
                             const ts_opt_settings* settings, char* err, size_t err_sz) {
@@ -768,7 +798,8 @@ static ts_status opt_create(ts_opt** out, const ts_model* m, const ts_traj* tr, 
   o->s = settings ? *settings : ts_opt_default_settings();
   o->nv = d->nvar;
   o->epi = (d->algorithm == TS_ALG_SLSQP || d->algorithm == TS_ALG_MMA) &&
-           d->objective == TS_OBJ_MIN_PEAK_UTILIZATION;
+           (d->objective == TS_OBJ_MIN_PEAK_UTILIZATION ||
+            d->objective == TS_OBJ_MIN_MAX_UTILIZATION);
   o->nu = o->nv + o->epi;
   o->fsign = d->objective == TS_OBJ_MAX_REACH || d->objective == TS_OBJ_MAX_PAYLOAD ? -1.0 : 1.0;
   o->fscale = 1.0;
@@ -778,7 +809,10 @@ static ts_status opt_create(ts_opt** out, const ts_model* m, const ts_traj* tr, 
   if (!o->base || !o->work || !o->best) goto nomem;
   o->ws = ts_dyn_ws_create(m);
   o->acc = ts_metrics_create(o->work);
-  if (!o->ws || !o->acc || !ALLOC(o->jm, m->n) || !ALLOC(o->x, o->nv)) goto nomem;
+  if (!o->ws || !o->acc || !ALLOC(o->jm, m->n) || !ALLOC(o->x, o->nv) || !ALLOC(o->jc, m->n) ||
+      !ALLOC(o->md, m->n)) {
+    goto nomem;
+  }
   // the drive trains' record sized once: the evaluations' sample loops allocate nothing
   if (ts_metrics_reserve(o->acc, tr->ns) != TS_OK) goto nomem;
 
@@ -790,15 +824,30 @@ static ts_status opt_create(ts_opt** out, const ts_model* m, const ts_traj* tr, 
     ts_opt_destroy(o);
     return st;
   }
-  if (!ALLOC(o->def, m->n * TS_LIMIT_COUNT + 4) || !ALLOC(o->peak_joint, m->n) ||
-      !ALLOC(o->util, m->n)) {
+  if (!ALLOC(o->def, m->n * TS_LIMIT_COUNT + 4) || !ALLOC(o->ep_joint, m->n * TS_LIMIT_COUNT) ||
+      !ALLOC(o->ep_limit, m->n * TS_LIMIT_COUNT) || !ALLOC(o->util, m->n * TS_LIMIT_COUNT)) {
     goto nomem;
+  }
+  // which limits are set: those `check` finds at the start design (a drive-train rating given)
+  if (base_limits(o, tr) != 0) {
+    if (err && err_sz) snprintf(err, err_sz, "a torque is not a finite number");
+    ts_opt_destroy(o);
+    return TS_ERR_INPUT;
   }
   for (int i = 0; i < m->n; i++) {
     for (int k = 0; k < TS_LIMIT_COUNT; k++) {
-      if (has_limit(o->work, i, k)) o->def[o->ncon++] = (con_def){i, k};
+      if (isnan(o->jc[i].limit[k])) continue;
+      o->def[o->ncon++] = (con_def){i, k};
+      if (d->objective == TS_OBJ_MIN_MAX_UTILIZATION ||
+          (k == TS_LIMIT_PEAK && d->objective == TS_OBJ_MIN_PEAK_UTILIZATION)) {
+        o->ep_joint[o->nepi] = i, o->ep_limit[o->nepi++] = k;
+      }
     }
-    if (has_limit(o->work, i, TS_LIMIT_PEAK)) o->peak_joint[o->nepi++] = i;
+  }
+  if (d->objective == TS_OBJ_MIN_MAX_UTILIZATION && o->nepi == 0) {
+    if (err && err_sz) snprintf(err, err_sz, "min_max_utilization needs a limit (the model has none)");
+    ts_opt_destroy(o);
+    return TS_ERR_INPUT;
   }
   if (!isnan(d->reach_min)) o->def[o->ncon++] = (con_def){CON_REACH, 0};
   if (!isnan(d->mass_max)) o->def[o->ncon++] = (con_def){CON_MASS, 0};

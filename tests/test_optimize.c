@@ -854,7 +854,65 @@ static void cli_optimize(void** state) {
 }
 #endif
 
+// min_max_utilization over a drive train's limits: a 1 kg m^2 disc on a gear of ratio N driven
+// by a motor of peak torque Tm and top speed wm (no rotor inertia, efficiency 1, no gravity
+// torque). The motor's torque use tau / (N Tm) falls with N and its speed use N qd / wm rises:
+// the largest is least where they meet, N* = sqrt(tau wm / (Tm qd)), both then at
+// sqrt(tau qd / (Tm wm)). min_peak_utilization (the joint-side peak, which N does not change)
+// cannot see it.
+static void min_max_utilization_gear_ratio(void** state) {
+  (void)state;
+  ts_model* m = load_model(
+      "gravity: [0, 0, -9.81]\n"
+      "joints:\n"
+      "  - name: j\n"
+      "    type: revolute\n"
+      "    dh: {a: 0}\n"
+      "    link: {mass: 0, com: [0, 0, 0], inertia: [0, 0, 1.0, 0, 0, 0]}\n"
+      "    gear: {type: planetary, ratio: 50, efficiency: 1}\n"
+      "    motor: {peak_torque: 0.5, max_speed: 600, rotor_inertia: 0}\n"
+      "    actuator: {peak: 100}\n");
+  double A[1] = {2.0};
+  ts_traj* tr = quintic(1, A, 1.0, 2001);
+  double tau = 0, qd = 0;
+  for (size_t k = 0; k < tr->ns; k++) {
+    tau = fmax(tau, fabs(tr->qdd[k]));  // I = 1
+    qd = fmax(qd, fabs(tr->qd[k]));
+  }
+  double Tm = 0.5, wm = 600, Nstar = sqrt(tau * wm / (Tm * qd));
+  ts_design* d = load_design(m,
+                             "variables: [{path: j.gear.ratio, min: 5, max: 200}]\n"
+                             "objective: min_max_utilization\n");
+  ts_opt* o = NULL;
+  ts_opt_result r = run_opt(&o, m, tr, d);
+  assert_true(r.feasible);
+  assert_close(r.x[0], Nstar, 1e-4);
+  assert_close(r.objective, sqrt(tau * qd / (Tm * wm)), 1e-6);
+  // the objective is the largest utilisation check finds
+  ts_joint_metrics jm;
+  ts_joint_check jc;
+  ts_dyn_ws* w = ts_dyn_ws_create(r.model);
+  assert_int_equal(ts_metrics_traj(r.model, w, TS_METHOD_LE, tr, &jm, NULL), TS_OK);
+  ts_check_limits(r.model, NULL, 0, &jm, &jc);
+  assert_close(r.objective, jc.max_util, 1e-9);
+  assert_close(jc.util[TS_LIMIT_MOTOR_PEAK], jc.util[TS_LIMIT_MOTOR_SPEED], 1e-4);
+  // the motor's two limits are constraints too: with margin 0.6 at N = 50 both hold, and the
+  // summary names them
+  int seen = 0;
+  for (int k = 0; k < r.ncon; k++) {
+    seen += strcmp(r.con[k].name, "j.motor.peak_torque") == 0 ||
+            strcmp(r.con[k].name, "j.motor.max_speed") == 0;
+  }
+  assert_int_equal(seen, 2);
+  ts_dyn_ws_destroy(w);
+  ts_opt_destroy(o);
+  ts_design_destroy(d);
+  ts_traj_destroy(tr);
+  ts_model_destroy(m);
+}
+
 static const struct CMUnitTest tests[] = {
+    cmocka_unit_test(min_max_utilization_gear_ratio),
     cmocka_unit_test(pendulum_max_reach_static),
     cmocka_unit_test(pendulum_frequency_min),
     cmocka_unit_test(pendulum_swing_vs_scan),

@@ -76,6 +76,9 @@ typedef enum ts_opt_objective {
   TS_OBJ_MIN_MASS,              // min sum of link masses (kg)
   TS_OBJ_MAX_REACH,             // max sum of link segment lengths (m)
   TS_OBJ_MAX_PAYLOAD,           // max payload.mass (kg), which must be a variable
+  TS_OBJ_MIN_MAX_UTILIZATION,   // min over x of the largest utilisation of every limit `check`
+                                // tests: peak, RMS, speed, envelope and, where a drive train
+                                // gives its ratings, the gear's, bearing's, motor's and drive's
   TS_OBJ_COUNT
 } ts_opt_objective;
 
@@ -87,7 +90,8 @@ typedef enum ts_opt_algorithm {
   TS_ALG_COUNT
 } ts_opt_algorithm;
 
-// "min_peak_utilization", "min_mass", "max_reach", "max_payload"; NULL when out of range.
+// "min_peak_utilization", "min_mass", "max_reach", "max_payload", "min_max_utilization"; NULL
+// when out of range.
 TS_API const char* ts_opt_objective_name(ts_opt_objective o);
 // TS_OBJ_COUNT for an unknown name.
 TS_API ts_opt_objective ts_opt_objective_parse(const char* name);

@@ -49,7 +49,9 @@ static const char* con_unit(const ts_model* m, const char* name) {
 }
 
 static const char* objective_unit(ts_opt_objective o) {
-  return o == TS_OBJ_MIN_PEAK_UTILIZATION ? "" : o == TS_OBJ_MAX_REACH ? "m" : "kg";
+  return o == TS_OBJ_MIN_PEAK_UTILIZATION || o == TS_OBJ_MIN_MAX_UTILIZATION ? ""
+         : o == TS_OBJ_MAX_REACH                                             ? "m"
+                                                                             : "kg";
 }
 
 // "at min" / "at max" / "" for a variable's value
@@ -86,9 +88,10 @@ static void print_summary(const ts_model* m0, const ts_design* d, const ts_opt_r
   printf("optimize %s: %s with %s, %d variable%s, %d start%s, %d evaluations\n", m0->name,
          ts_opt_objective_name(d->objective), ts_opt_algorithm_name(d->algorithm), d->nvar,
          d->nvar == 1 ? "" : "s", r->starts, r->starts == 1 ? "" : "s", r->evaluations);
-  if (d->objective == TS_OBJ_MIN_PEAK_UTILIZATION) {
-    printf("%s: peak utilisation %.2f%% (start %.2f%%)\n", r->feasible ? "feasible" : "INFEASIBLE",
-           100 * r->objective, 100 * r->start_objective);
+  if (d->objective == TS_OBJ_MIN_PEAK_UTILIZATION || d->objective == TS_OBJ_MIN_MAX_UTILIZATION) {
+    printf("%s: %s utilisation %.2f%% (start %.2f%%)\n", r->feasible ? "feasible" : "INFEASIBLE",
+           d->objective == TS_OBJ_MIN_PEAK_UTILIZATION ? "peak" : "largest", 100 * r->objective,
+           100 * r->start_objective);
   } else {
     printf("%s: %s %.6g %s (start %.6g %s)\n", r->feasible ? "feasible" : "INFEASIBLE",
            ts_opt_objective_name(d->objective), r->objective, ou, r->start_objective, ou);

@@ -445,21 +445,21 @@ struct ts_opt {
   int defl;     // 1 when deflection_max is a constraint
   double dmax;  // m, the largest static deflection of the tool in the last evaluation
 
-  int nv;           // design variables
-  int nu;           // NLopt variables: nv, plus t for the epigraph
-  int epi;          // 1 when the epigraph variable t is in use (gradient methods, peak utilisation)
-  int ncon;         // named constraints
-  int nepi;         // epigraph entries util_e - t: per joint its peak (min_peak_utilization) or
-                    // every limit (min_max_utilization)
-  int ng;           // ncon + nepi
-  con_def* def;     // (ncon)
-  int* ep_joint;    // (nepi) the joint of each epigraph entry
-  int* ep_limit;    // (nepi) and its limit
-  double* util;     // (nepi) their utilisation at the last evaluation
+  int nv;         // design variables
+  int nu;         // NLopt variables: nv, plus t for the epigraph
+  int epi;        // 1 when the epigraph variable t is in use (gradient methods, peak utilisation)
+  int ncon;       // named constraints
+  int nepi;       // epigraph entries util_e - t: per joint its peak (min_peak_utilization) or
+                  // every limit (min_max_utilization)
+  int ng;         // ncon + nepi
+  con_def* def;   // (ncon)
+  int* ep_joint;  // (nepi) the joint of each epigraph entry
+  int* ep_limit;  // (nepi) and its limit
+  double* util;   // (nepi) their utilisation at the last evaluation
   ts_joint_check* jc;  // (n) the limits checked at the last evaluation
   double* md;          // (n) the mass matrix's diagonal at a sample (the drive trains use it)
-  double fsign;     // +1 to minimise, -1 to maximise
-  double fscale;    // |objective| at the start (1 when that is 0)
+  double fsign;        // +1 to minimise, -1 to maximise
+  double fscale;       // |objective| at the start (1 when that is 0)
 
   // scratch
   double* x;               // (nv) natural units
@@ -797,9 +797,9 @@ static ts_status opt_create(ts_opt** out, const ts_model* m, const ts_traj* tr, 
   o->speed = speed;
   o->s = settings ? *settings : ts_opt_default_settings();
   o->nv = d->nvar;
-  o->epi = (d->algorithm == TS_ALG_SLSQP || d->algorithm == TS_ALG_MMA) &&
-           (d->objective == TS_OBJ_MIN_PEAK_UTILIZATION ||
-            d->objective == TS_OBJ_MIN_MAX_UTILIZATION);
+  o->epi =
+      (d->algorithm == TS_ALG_SLSQP || d->algorithm == TS_ALG_MMA) &&
+      (d->objective == TS_OBJ_MIN_PEAK_UTILIZATION || d->objective == TS_OBJ_MIN_MAX_UTILIZATION);
   o->nu = o->nv + o->epi;
   o->fsign = d->objective == TS_OBJ_MAX_REACH || d->objective == TS_OBJ_MAX_PAYLOAD ? -1.0 : 1.0;
   o->fscale = 1.0;
@@ -845,7 +845,8 @@ static ts_status opt_create(ts_opt** out, const ts_model* m, const ts_traj* tr, 
     }
   }
   if (d->objective == TS_OBJ_MIN_MAX_UTILIZATION && o->nepi == 0) {
-    if (err && err_sz) snprintf(err, err_sz, "min_max_utilization needs a limit (the model has none)");
+    if (err && err_sz)
+      snprintf(err, err_sz, "min_max_utilization needs a limit (the model has none)");
     ts_opt_destroy(o);
     return TS_ERR_INPUT;
   }
@@ -911,9 +912,10 @@ ts_status ts_opt_create_task(ts_opt** out, const ts_model* m, const ts_waypoints
   for (int j = 0; j < m->n; j++) {
     if (strcmp(task->names[j], m->joints[j].name) != 0) {
       if (err && err_sz) {
-        snprintf(err, err_sz, "%s: error: the task's joints must be the model's, in its order (%s "
-                 "where the model has %s)", task->source ? task->source : "task", task->names[j],
-                 m->joints[j].name);
+        snprintf(err, err_sz,
+                 "%s: error: the task's joints must be the model's, in its order (%s "
+                 "where the model has %s)",
+                 task->source ? task->source : "task", task->names[j], m->joints[j].name);
       }
       return TS_ERR_INPUT;
     }
@@ -1163,5 +1165,81 @@ ts_status ts_opt_run(ts_opt* o, ts_opt_result* r) {
   r->model = o->best;
   r->ncon = o->ncon;
   r->con = o->best_con;
+  return TS_OK;
+}
+
+//------------------------------------------------------------------------------------------------
+// Pareto front
+//------------------------------------------------------------------------------------------------
+
+// one search of the series: design dd on m (and the task), its result into *pt
+static ts_status pareto_run(const ts_model* m, const ts_traj* tr, const ts_waypoints* task,
+                            double speed, const ts_design* dd, const ts_opt_settings* settings,
+                            ts_opt_pareto_point* pt, char* err, size_t err_sz) {
+  ts_opt* o = NULL;
+  ts_status st = task ? ts_opt_create_task(&o, m, task, speed, dd, settings, err, err_sz)
+                      : ts_opt_create(&o, m, tr, dd, settings, err, err_sz);
+  if (st != TS_OK) return st;
+  ts_opt_result r;
+  st = ts_opt_run(o, &r);
+  if (st == TS_OK) {
+    pt->mass = 0;
+    for (int i = 0; i < r.model->n; i++) pt->mass += r.model->joints[i].dv.link.mass;
+    pt->feasible = r.feasible;
+    pt->mass_max = isnan(dd->mass_max) ? INFINITY : dd->mass_max;
+    memcpy(pt->x, r.x, (size_t)dd->nvar * sizeof *r.x);
+    pt->util = r.objective;
+    if (dd->objective != TS_OBJ_MIN_MAX_UTILIZATION) pt->util = NAN;  // filled in by the caller
+  }
+  ts_opt_destroy(o);
+  return st;
+}
+
+ts_status ts_opt_pareto(const ts_model* m, const ts_traj* tr, const ts_waypoints* task,
+                        double speed, const ts_design* d, const ts_opt_settings* settings,
+                        int points, ts_opt_pareto_point* out, int* nout, char* err, size_t err_sz) {
+  if (!m || (!tr && !task) || !d || !out || !nout || points < 3 || points > 64) {
+    return TS_ERR_USAGE;
+  }
+  *nout = 0;
+  ts_design dd = *d;  // a shallow copy: the variables and the source stay d's
+  dd.mass_max = NAN;
+  // the lightest design, and its utilisation by a min_max_utilization evaluation
+  ts_opt_pareto_point lo, hi;
+  dd.objective = TS_OBJ_MIN_MASS;
+  ts_status st = pareto_run(m, tr, task, speed, &dd, settings, &lo, err, err_sz);
+  if (st != TS_OK) return st;
+  dd.objective = TS_OBJ_MIN_MAX_UTILIZATION;
+  {
+    ts_opt* o = NULL;
+    st = task ? ts_opt_create_task(&o, m, task, speed, &dd, settings, err, err_sz)
+              : ts_opt_create(&o, m, tr, &dd, settings, err, err_sz);
+    if (st == TS_OK) st = ts_opt_evaluate(o, lo.x, &lo.util, NULL, err, err_sz);
+    ts_opt_destroy(o);
+    if (st != TS_OK) return st;
+  }
+  // the least utilised design
+  st = pareto_run(m, tr, task, speed, &dd, settings, &hi, err, err_sz);
+  if (st != TS_OK) return st;
+  int n = 0;
+  if (lo.feasible) out[n++] = lo;
+  for (int i = 1; i + 1 < points; i++) {
+    double eps = lo.mass + (hi.mass - lo.mass) * (double)i / (double)(points - 1);
+    if (!(eps > lo.mass)) break;  // the two ends weigh the same: a front of one point
+    dd.mass_max = eps;
+    ts_opt_pareto_point pt;
+    st = pareto_run(m, tr, task, speed, &dd, settings, &pt, err, err_sz);
+    if (st != TS_OK) return st;
+    if (pt.feasible) out[n++] = pt;
+  }
+  if (hi.feasible) out[n++] = hi;
+  for (int i = 0; i < n; i++) {
+    out[i].dominated = 0;
+    for (int k = 0; k < n && !out[i].dominated; k++) {
+      out[i].dominated = k != i && out[k].mass <= out[i].mass && out[k].util <= out[i].util &&
+                         (out[k].mass < out[i].mass || out[k].util < out[i].util);
+    }
+  }
+  *nout = n;
   return TS_OK;
 }

@@ -143,9 +143,9 @@ typedef struct worker {
   ts_model* m;  // this thread's copy
   ts_dyn_ws* w;
   ts_metrics* acc;
-  ts_traj* tr;  // scaled copy of the trajectory (speed axis only), else NULL
-  ts_task* task;     // the Cartesian task (settings.task), this thread's, else NULL
-  ts_traj* ttraj;    // the task solved for the point
+  ts_traj* tr;     // scaled copy of the trajectory (speed axis only), else NULL
+  ts_task* task;   // the Cartesian task (settings.task), this thread's, else NULL
+  ts_traj* ttraj;  // the task solved for the point
   ts_joint_metrics* jm;
   ts_joint_check* jc;
   size_t first;                // block rows first, first + stride, ... < nrows

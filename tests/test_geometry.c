@@ -655,6 +655,37 @@ static void sweep_holds_the_task(void** state) {
   free(tab);
 }
 
+// the README's Pareto example prints what the README shows and writes its CSV
+static void readme_pareto_example(void** state) {
+  (void)state;
+  const char* S = TS_SOURCE_DIR;
+  assert_int_equal(run("%s optimize %s/data/planar2r_tube.yaml "
+                       "%s/trajectories/planar2r_tube_task.yaml --design "
+                       "%s/data/planar2r_tube_design.yaml --pareto mass,utilization --points 4 "
+                       "-o front.csv --plot front.svg",
+                       TS_CLI, S, S, S),
+                   0);
+  assert_prints_readme_block(
+      slurp("stdout.txt"), readme_block("--pareto mass,utilization --points 4 -o front.csv\n"), 6);
+  const char* csv = slurp("front.csv");
+  assert_non_null(strstr(csv, "mass_max,mass,utilization,dominated,shoulder.length,elbow.length,"));
+  assert_non_null(strstr(csv, "\ninf,1.0669"));
+  assert_non_null(strstr(slurp("front.svg"), "<svg"));
+  // bad uses
+  assert_int_equal(
+      run("%s optimize %s/data/planar2r_tube.yaml %s/trajectories/planar2r_tube_task.yaml "
+          "--design %s/data/planar2r_tube_design.yaml --pareto mass,reach",
+          TS_CLI, S, S, S),
+      2);
+  assert_non_null(strstr(slurp("stderr.txt"), "--pareto takes mass,utilization"));
+  assert_int_equal(
+      run("%s optimize %s/data/planar2r_tube.yaml %s/trajectories/planar2r_tube_task.yaml "
+          "--design %s/data/planar2r_tube_design.yaml --pareto mass,utilization "
+          "--points 2",
+          TS_CLI, S, S, S),
+      2);
+}
+
 static const struct CMUnitTest tests[] = {
     cmocka_unit_test(tube_mass_and_inertia),
     cmocka_unit_test(tube_solid_bar_and_custom_material),
@@ -672,6 +703,7 @@ static const struct CMUnitTest tests[] = {
     cmocka_unit_test_setup_teardown(readme_design_example, setup, teardown),
     cmocka_unit_test_setup_teardown(scaling_rules_warn, setup, teardown),
     cmocka_unit_test_setup_teardown(sweep_holds_the_task, setup, teardown),
+    cmocka_unit_test_setup_teardown(readme_pareto_example, setup, teardown),
 };
 
 TS_TEST_MAIN(tests)

@@ -911,7 +911,58 @@ static void min_max_utilization_gear_ratio(void** state) {
   ts_model_destroy(m);
 }
 
+// the Pareto front of a counterweighted arm held horizontal: a payload m_p at L, a counterweight
+// m_c (the link's mass, the variable) at c behind the pivot; the holding torque
+// g (m_p L - m_c c) falls as the arm gets heavier, so the front is the line
+// util(mass) = g (m_p L - mass c) / peak, from the lightest (m_c = 0) to the bound m_c = 0.8 m_p L
+// / c
+static void pareto_counterweight(void** state) {
+  (void)state;
+  const double mp = 2.0, L = 0.5, c = 0.25, P = 20.0, g = 9.81;
+  char text[1024];
+  snprintf(text, sizeof text,
+           "gravity: [0, -9.81, 0]\n"
+           "joints:\n"
+           "  - name: j\n"
+           "    type: revolute\n"
+           "    dh: {a: %g}\n"
+           "    link: {mass: 1, com: [%g, 0, 0], inertia: [0, 0, 0, 0, 0, 0]}\n"
+           "    actuator: {peak: %g}\n"
+           "payload: {mass: %g}\n",
+           L, -(L + c), P, mp);
+  ts_model* m = load_model(text);
+  ts_traj* tr = ts_traj_create(1, 2);  // held at q = 0 (horizontal) for a second
+  tr->t[1] = 1;
+  double hi = 0.8 * mp * L / c;
+  snprintf(text, sizeof text,
+           "variables: [{path: j.mass, min: 0, max: %.17g}]\nobjective: min_mass\n"
+           "max_evaluations: 400\n",
+           hi);
+  ts_design* d = load_design(m, text);
+  ts_opt_pareto_point pts[5];
+  int n = 0;
+  char err[512];
+  assert_int_equal(ts_opt_pareto(m, tr, NULL, 1.0, d, NULL, 5, pts, &n, err, sizeof err), TS_OK);
+  assert_int_equal(n, 5);
+  for (int i = 0; i < n; i++) {
+    double want_mass = hi * i / 4.0;
+    if (!(fabs(pts[i].mass - want_mass) <= 1e-6 * hi)) {
+      fail_msg("point %d: mass %.17g, want %.17g", i, pts[i].mass, want_mass);
+    }
+    assert_close(pts[i].util, g * (mp * L - pts[i].mass * c) / P, 1e-9);
+    assert_false(pts[i].dominated);
+    assert_true(pts[i].feasible);
+    if (i > 0) assert_true(pts[i].util < pts[i - 1].util);
+  }
+  assert_true(isinf(pts[0].mass_max) && isinf(pts[4].mass_max));
+  assert_close(pts[2].mass_max, hi / 2, 1e-12);
+  ts_design_destroy(d);
+  ts_traj_destroy(tr);
+  ts_model_destroy(m);
+}
+
 static const struct CMUnitTest tests[] = {
+    cmocka_unit_test(pareto_counterweight),
     cmocka_unit_test(min_max_utilization_gear_ratio),
     cmocka_unit_test(pendulum_max_reach_static),
     cmocka_unit_test(pendulum_frequency_min),

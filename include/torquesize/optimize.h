@@ -126,10 +126,10 @@ typedef struct ts_design {
   int nvar;                        // 1 .. TS_OPT_VAR_MAX
   ts_opt_var var[TS_OPT_VAR_MAX];  // (nvar)
   ts_opt_objective objective;
-  double margin;         // in [0, 1); 0 when absent
-  double reach_min;      // m; NAN when absent
-  double mass_max;       // kg; NAN when absent
-  double frequency_min;  // Hz; NAN when absent
+  double margin;          // in [0, 1); 0 when absent
+  double reach_min;       // m; NAN when absent
+  double mass_max;        // kg; NAN when absent
+  double frequency_min;   // Hz; NAN when absent
   double deflection_max;  // m; NAN when absent
   ts_opt_algorithm algorithm;
   int starts;           // >= 1
@@ -237,6 +237,34 @@ typedef struct ts_opt_result {
 // Run the search. The pointers in r stay valid until the next run or ts_opt_destroy().
 // TS_ERR_INTERNAL when NLopt fails to start (an invalid argument: a bug).
 TS_API ts_status ts_opt_run(ts_opt* o, ts_opt_result* r);
+
+//------------------------------------------------------------------------------------------------
+// Pareto front of mass and utilisation
+//------------------------------------------------------------------------------------------------
+
+// One design of the front.
+typedef struct ts_opt_pareto_point {
+  double mass;               // sum of the link masses (kg), as min_mass counts them
+  double util;               // the largest utilisation of every limit (min_max_utilization)
+  double mass_max;           // the epsilon bound it was found under (kg; INFINITY: none)
+  int feasible;              // every constraint of the design search holds
+  int dominated;             // another point is no heavier and no more utilised, one strictly
+  double x[TS_OPT_VAR_MAX];  // the design
+} ts_opt_pareto_point;
+
+// The trade-off between the arm's mass and its largest utilisation by the epsilon-constraint
+// method: the lightest design (min_mass) and the least utilised one (min_max_utilization) are
+// the ends; between them, points - 2 searches minimise the utilisation with mass_max at evenly
+// spaced values between the two ends' masses. Every search keeps d's other constraints (margin,
+// frequency_min, deflection_max, reach_min) and its algorithm, starts and max_evaluations; d's own
+// objective and mass_max are not used. task (may be NULL) holds a Cartesian task as
+// ts_opt_create_task does (tr is then ignored and may be NULL). out has room for points
+// (3 .. 64) entries, in increasing mass_max, *nout of them filled (a search that finds no
+// feasible design is left out); dominated points are flagged, not dropped.
+TS_API ts_status ts_opt_pareto(const ts_model* m, const ts_traj* tr, const ts_waypoints* task,
+                               double speed, const ts_design* d, const ts_opt_settings* settings,
+                               int points, ts_opt_pareto_point* out, int* nout, char* err,
+                               size_t err_sz);
 
 #ifdef __cplusplus
 }

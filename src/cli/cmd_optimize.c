@@ -7,18 +7,28 @@
 #include "cli.h"
 #include "cli_run.h"
 #include "cli_util.h"
+#include "plot.h"
 #include "text_util.h"
 #include "torquesize/optimize.h"
 
 static const char* usage =
     "usage: torquesize optimize MODEL TRAJ --design YAML [-o YAML] [--json FILE]\n"
     "                           [--margin F] [--speed S] [--method le|rne]\n"
+    "       torquesize optimize MODEL TRAJ --design YAML --pareto mass,utilization\n"
+    "                           [--points K] [-o CSV] [--plot FILE]\n"
     "\n"
     "Searches the design variables of the design file (link lengths and masses, payload.mass,\n"
     "any numeric model field by path) with NLopt, keeping every joint's peak and RMS torque (and\n"
     "speed and envelope, where set) within (1 - margin) of its limits. Prints the design before\n"
     "and after; exit 0 when a feasible design was found, 1 when none was (the least violating\n"
-    "one and its violated constraints are shown), 2 for bad input.\n"
+    "one and its violated constraints are shown), 2 for bad input. TRAJ may be a waypoint spec\n"
+    "(.yaml): its Cartesian waypoints are then a task held for every design (solved again by\n"
+    "inverse kinematics).\n"
+    "\n"
+    "With --pareto mass,utilization: the trade-off between the arm's mass and its largest\n"
+    "utilisation (epsilon-constraint: min_mass, min_max_utilization, and K - 2 searches of\n"
+    "min_max_utilization under mass_max bounds evenly between them), the design's other\n"
+    "constraints kept; the front as a table, -o CSV and --plot FILE (SVG, or PNG by name).\n"
     "\n"
     "  --design YAML    variables, objective, constraints, algorithm (see README)\n"
     "  -o YAML          write the optimised model (only when it is feasible)\n"
@@ -26,6 +36,9 @@ static const char* usage =
     "  --margin F       overrides the design's constraints.margin, in [0, 1)\n"
     "  --speed S        run the trajectory S times faster\n"
     "  --method le|rne  dynamics method of every evaluation (default le)\n"
+    "  --pareto mass,utilization  the front instead of one optimum\n"
+    "  --points K       searches of the front, 3 to 64 (default 7)\n"
+    "  --plot FILE      the front as a plot (with --pareto)\n"
     "\n" TS_CLI_MODEL_USAGE;
 
 // the unit of a constraint's value
@@ -259,11 +272,92 @@ static ts_status write_json(FILE* f, const ts_design* d, const ts_opt_result* r,
   return st;
 }
 
+// the front: a table on stdout, -o CSV, --plot FILE
+static int run_pareto(const ts_model* m, const ts_traj* tr, const ts_waypoints* task, double speed,
+                      const ts_design* d, const ts_opt_settings* s, int points,
+                      const char* out_path, const char* plot_path) {
+  ts_opt_pareto_point pts[64];
+  int n = 0;
+  char err[1024];
+  ts_status st = ts_opt_pareto(m, tr, task, speed, d, s, points, pts, &n, err, sizeof err);
+  if (st != TS_OK) {
+    if (st == TS_ERR_INPUT) {
+      fprintf(stderr, "%s: error: the starting design cannot be evaluated: %s\n", d->source, err);
+    } else {
+      ts_cli_error("%s", err[0] ? err : ts_status_str(st));
+    }
+    return ts_cli_exit_code(st);
+  }
+  printf("pareto front of %s: mass against largest utilisation, %d searches (epsilon-constraint)\n",
+         m->name, points);
+  printf("%13s %11s %12s  %s\n", "mass_max (kg)", "mass (kg)", "utilisation", "design");
+  for (int i = 0; i < n; i++) {
+    char b[32];
+    if (isinf(pts[i].mass_max)) {
+      snprintf(b, sizeof b, "-");
+    } else {
+      snprintf(b, sizeof b, "%.6g", pts[i].mass_max);
+    }
+    printf("%13s %11.6g %11.2f%% ", b, pts[i].mass, 100 * pts[i].util);
+    for (int k = 0; k < d->nvar; k++) printf(" %s=%.6g", d->var[k].path.text, pts[i].x[k]);
+    printf("%s\n", pts[i].dominated ? "  (dominated)" : "");
+  }
+  if (n == 0) printf("no search found a feasible design\n");
+  if (out_path) {
+    ts_out out;
+    if (ts_out_open(&out, out_path) != 0) return TS_EXIT_INPUT;
+    fprintf(out.f, "mass_max,mass,utilization,dominated");
+    for (int k = 0; k < d->nvar; k++) fprintf(out.f, ",%s", d->var[k].path.text);
+    fputc('\n', out.f);
+    for (int i = 0; i < n; i++) {
+      char b[32];
+      ts_fmt_double(b, pts[i].mass_max);
+      fprintf(out.f, "%s,", isinf(pts[i].mass_max) ? "inf" : b);
+      ts_fmt_double(b, pts[i].mass);
+      fprintf(out.f, "%s,", b);
+      ts_fmt_double(b, pts[i].util);
+      fprintf(out.f, "%s,%d", b, pts[i].dominated);
+      for (int k = 0; k < d->nvar; k++) {
+        ts_fmt_double(b, pts[i].x[k]);
+        fprintf(out.f, ",%s", b);
+      }
+      fputc('\n', out.f);
+    }
+    if (ferror(out.f)) return ts_out_fail(&out);
+    if (ts_out_commit(&out) != 0) return TS_EXIT_INPUT;
+  }
+  if (plot_path && n > 0) {
+    double x[64], y[64];
+    int k = 0;
+    for (int i = 0; i < n; i++) {
+      if (pts[i].dominated) continue;
+      int at = k++;  // in increasing mass
+      while (at > 0 && x[at - 1] > pts[i].mass) x[at] = x[at - 1], y[at] = y[at - 1], at--;
+      x[at] = pts[i].mass, y[at] = 100 * pts[i].util;
+    }
+    ts_plot_series ser = {"non-dominated designs", x, y, (size_t)k};
+    st = ts_plot_lines(plot_path, "Pareto front: mass against largest utilisation",
+                       "mass of the links (kg)", "largest utilisation (%)", &ser, 1, NULL, 0, 860,
+                       480);
+    if (st != TS_OK) {
+      ts_cli_error("%s: cannot write the plot: %s", plot_path, ts_status_str(st));
+      return ts_cli_exit_code(st);
+    }
+  }
+  return n > 0 ? TS_EXIT_OK : TS_EXIT_LIMIT;
+}
+
 int ts_cmd_optimize(int argc, char** argv) {
   const char *pos[2] = {NULL, NULL}, *design_path = NULL, *out_path = NULL, *json_path = NULL;
   ts_cli_common o = ts_cli_common_defaults();
-  const ts_cli_valued valued[] = {
-      {"--design", &design_path}, {"-o", &out_path}, {"--json", &json_path}, {NULL, NULL}};
+  const char *pareto = NULL, *points_s = NULL, *plot_path = NULL;
+  const ts_cli_valued valued[] = {{"--design", &design_path},
+                                  {"-o", &out_path},
+                                  {"--json", &json_path},
+                                  {"--pareto", &pareto},
+                                  {"--points", &points_s},
+                                  {"--plot", &plot_path},
+                                  {NULL, NULL}};
   const ts_cli_spec spec = {usage,
                             "smg" TS_CLI_MODEL_OPTS,
                             valued,
@@ -276,6 +370,28 @@ int ts_cmd_optimize(int argc, char** argv) {
   const char *model_path = pos[0], *traj_path = pos[1];
   if (!design_path) {
     ts_cli_error("optimize needs MODEL, TRAJ and --design YAML\n%s", usage);
+    return TS_EXIT_INPUT;
+  }
+  int points = 7;
+  if (pareto && strcmp(pareto, "mass,utilization") != 0 &&
+      strcmp(pareto, "utilization,mass") != 0) {
+    ts_cli_error("--pareto takes mass,utilization (the one front there is), not '%s'", pareto);
+    return TS_EXIT_INPUT;
+  }
+  if (points_s) {
+    char* end = NULL;
+    long v = strtol(points_s, &end, 10);
+    if (!pareto || end == points_s || *end || v < 3 || v > 64) {
+      ts_cli_error(pareto ? "--points must be a whole number from 3 to 64, not '%s'"
+                          : "--points goes with --pareto (got '%s')",
+                   points_s);
+      return TS_EXIT_INPUT;
+    }
+    points = (int)v;
+  }
+  if ((plot_path && !pareto) || (pareto && json_path)) {
+    ts_cli_error(plot_path ? "--plot goes with --pareto"
+                           : "--pareto writes no --json (use -o CSV)");
     return TS_EXIT_INPUT;
   }
   int stdin_uses = (strcmp(model_path, "-") == 0) + (strcmp(traj_path, "-") == 0) +
@@ -313,6 +429,10 @@ int ts_cmd_optimize(int argc, char** argv) {
   ts_traj_scale_speed(tr, o.speed);  // (a task's trajectory: scaled again after every solve)
   ts_opt_settings s = ts_opt_default_settings();
   s.method = o.method;
+  if (pareto) {
+    rc = run_pareto(m, tr, task, o.speed, d, &s, points, out_path, plot_path);
+    goto done;
+  }
   st = task ? ts_opt_create_task(&opt, m, task, o.speed, d, &s, err, sizeof err)
             : ts_opt_create(&opt, m, tr, d, &s, err, sizeof err);
   if (st != TS_OK) {

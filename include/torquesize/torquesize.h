@@ -25,5 +25,6 @@
 #include "torquesize/trajectory.h"
 #include "torquesize/waypoints.h"
 #include "torquesize/worst.h"
+#include "torquesize/reach.h"
 
 #endif  // TORQUESIZE_H

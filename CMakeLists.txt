@@ -132,6 +132,7 @@ add_executable(torquesize_cli
   src/cli/cmd_simulate.c
   src/cli/cmd_stop.c
   src/cli/cmd_worst.c
+  src/cli/cmd_reach.c
   src/cli/cmd_sweep.c
   src/cli/cmd_montecarlo.c
   src/cli/fmt_double.cc

@@ -12,7 +12,8 @@
 //   d4^2), so reach = sqrt((a2 + sqrt(a3^2 + d4^2))^2 + d3^2); and against a grid over q2, q3;
 // - prismatic joints: one without a range is the SPEC's error; with a range, the end; a prismatic
 //   first joint measures from its line of motion;
-// - determinism and reuse of one workspace across a model edit (as the optimiser will).
+// - determinism and reuse of one workspace across a model edit (as the optimiser will);
+// - the CLI.
 #define _POSIX_C_SOURCE 200809L
 #include <math.h>
 #include <nlopt.h>
@@ -21,6 +22,7 @@
 #include <string.h>
 
 #include "test_main.h"
+#include "test_shell.h"
 #include "torquesize/torquesize.h"
 
 static const double PI = 3.14159265358979323846;
@@ -317,6 +319,25 @@ static void deterministic_and_reused(void** state) {
   ts_model_destroy(m);
 }
 
+static void cli_reach(void** state) {
+  (void)state;
+  const char* S = TS_SOURCE_DIR;
+  assert_int_equal(run("%s reach %s/data/planar2r_point.yaml", TS_CLI, S), 0);
+  const char* out = slurp("stdout.txt");
+  assert_contains(out, "reach 1.8 m");
+  assert_contains(out, "method closed-form (1 joint searched");
+  assert_contains(out, "attained, the reach is the maximum");
+  assert_int_equal(run("%s reach %s/data/ur5e.yaml", TS_CLI, S), 0);
+  assert_contains(slurp("stdout.txt"), "reach 0.96892");
+  assert_contains(slurp("stdout.txt"), "method global (4 joints searched");
+  write_file("slide.yaml", slide);
+  assert_int_equal(run("%s reach slide.yaml", TS_CLI), 2);
+  assert_contains(slurp("stderr.txt"), "joint 'x' is prismatic and has no range");
+  assert_int_equal(run("%s reach", TS_CLI), 2);
+  assert_int_equal(run("%s reach --help", TS_CLI), 0);
+  assert_contains(slurp("stdout.txt"), "usage: torquesize reach MODEL");
+}
+
 int main(int argc, char** argv) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(planar2r_full),
@@ -326,6 +347,7 @@ int main(int argc, char** argv) {
       cmocka_unit_test(prismatic_needs_range),
       cmocka_unit_test(prismatic_first_joint),
       cmocka_unit_test(deterministic_and_reused),
+      cmocka_unit_test_setup_teardown(cli_reach, setup, teardown),
   };
   if (argc > 1) cmocka_set_test_filter(argv[1]);
   return cmocka_run_group_tests(tests, NULL, NULL);

@@ -16,6 +16,7 @@ int ts_cmd_modes(int argc, char** argv);
 int ts_cmd_simulate(int argc, char** argv);
 int ts_cmd_stop(int argc, char** argv);
 int ts_cmd_worst(int argc, char** argv);
+int ts_cmd_reach(int argc, char** argv);
 
 // the table and verdict lines of a stop search (stop, check --stop)
 struct ts_model;

@@ -31,6 +31,7 @@ static const char* usage =
     "  stop MODEL TRAJ     emergency stops from every sample: stopping time, distance, gear "
     "torque\n"
     "  worst MODEL [--speeds V...] [--accelerations A...]   worst holding torque and pose\n"
+    "  reach MODEL         the largest distance of the tool point from the first joint's axis\n"
     "  bench               speed of each dynamics method\n"
     "\n"
     "\n"
@@ -87,7 +88,7 @@ int main(int argc, char** argv) {
       {"select", ts_cmd_select}, {"report", ts_cmd_report},     {"optimize", ts_cmd_optimize},
       {"traj", ts_cmd_traj},     {"sweep", ts_cmd_sweep},       {"convert", ts_cmd_convert},
       {"modes", ts_cmd_modes},   {"simulate", ts_cmd_simulate}, {"stop", ts_cmd_stop},
-      {"worst", ts_cmd_worst},   {"montecarlo", ts_cmd_montecarlo}};
+      {"worst", ts_cmd_worst},   {"montecarlo", ts_cmd_montecarlo}, {"reach", ts_cmd_reach}};
   int rc = -1;
   for (size_t i = 0; i < sizeof cmds / sizeof cmds[0] && rc < 0; i++) {
     if (strcmp(cmd, cmds[i].name) == 0) rc = cmds[i].run(argc - 1, argv + 1);

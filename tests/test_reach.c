@@ -23,6 +23,7 @@
 
 #include "test_main.h"
 #include "test_shell.h"
+#include "test_readme.h"
 #include "torquesize/torquesize.h"
 
 static const double PI = 3.14159265358979323846;
@@ -338,6 +339,14 @@ static void cli_reach(void** state) {
   assert_contains(slurp("stdout.txt"), "usage: torquesize reach MODEL");
 }
 
+// the README's example prints what it shows
+static void readme_example(void** state) {
+  (void)state;
+  assert_int_equal(run("%s reach %s/data/ur5e.yaml", TS_CLI, TS_SOURCE_DIR), 0);
+  assert_prints_readme_block(slurp("stdout.txt"), readme_block("torquesize reach data/ur5e.yaml"),
+                             10);
+}
+
 int main(int argc, char** argv) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(planar2r_full),
@@ -348,6 +357,7 @@ int main(int argc, char** argv) {
       cmocka_unit_test(prismatic_first_joint),
       cmocka_unit_test(deterministic_and_reused),
       cmocka_unit_test_setup_teardown(cli_reach, setup, teardown),
+      cmocka_unit_test_setup_teardown(readme_example, setup, teardown),
   };
   if (argc > 1) cmocka_set_test_filter(argv[1]);
   return cmocka_run_group_tests(tests, NULL, NULL);

@@ -68,6 +68,7 @@ run check-stop check "$u" trajectories/ur5e_press.csv --actuators "$ud" --stop 1
   --junit "$out/cs.xml"
 run report-stop report "$u" trajectories/ur5e_press.csv --actuators "$ud" --stop 0 -o "$out/rstop"
 run worst worst "$u" --actuators "$ud" --json "$out/wu.json"
+run reach reach "$u"
 run worst-dynamic worst data/planar2r_rod.yaml --speeds 1 2 --accelerations 3 --json "$out/wd.json"
 run check-worst check data/planar2r_point.yaml trajectories/planar2r_pick_place.csv --worst \
   --json "$out/cw.json" --junit "$out/cw.xml"

@@ -20,7 +20,8 @@
 //                                   (p is affine in cos q, sin q): its 5 coefficients from 5
 //                                   evaluations, checked at 2 more; the maximum is at a range end
 //                                   or a root of its derivative, bracketed on a 0.25 deg grid and
-//                                   bisected to rounding (exact to rounding)
+//                                   bisected to rounding (exact to rounding, save a maximum and
+//                                   a minimum closer than 0.25 deg, which could be missed)
 //   1 or 2    TS_REACH_GRID         a dense grid over the ranges (ends included), then NLopt
 //                                   LN_BOBYQA (LN_COBYLA for one variable) from the grid's best
 //                                   local maxima, within the bounds

@@ -84,10 +84,10 @@ int main(int argc, char** argv) {
     const char* name;
     int (*run)(int argc, char** argv);
   } cmds[] = {
-      {"torque", ts_cmd_torque}, {"bench", ts_cmd_bench},       {"check", ts_cmd_check},
-      {"select", ts_cmd_select}, {"report", ts_cmd_report},     {"optimize", ts_cmd_optimize},
-      {"traj", ts_cmd_traj},     {"sweep", ts_cmd_sweep},       {"convert", ts_cmd_convert},
-      {"modes", ts_cmd_modes},   {"simulate", ts_cmd_simulate}, {"stop", ts_cmd_stop},
+      {"torque", ts_cmd_torque}, {"bench", ts_cmd_bench},           {"check", ts_cmd_check},
+      {"select", ts_cmd_select}, {"report", ts_cmd_report},         {"optimize", ts_cmd_optimize},
+      {"traj", ts_cmd_traj},     {"sweep", ts_cmd_sweep},           {"convert", ts_cmd_convert},
+      {"modes", ts_cmd_modes},   {"simulate", ts_cmd_simulate},     {"stop", ts_cmd_stop},
       {"worst", ts_cmd_worst},   {"montecarlo", ts_cmd_montecarlo}, {"reach", ts_cmd_reach}};
   int rc = -1;
   for (size_t i = 0; i < sizeof cmds / sizeof cmds[0] && rc < 0; i++) {

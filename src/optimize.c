@@ -8,6 +8,7 @@
 
 #include "torquesize/ik.h"
 #include "torquesize/modes.h"
+#include "torquesize/reach.h"
 #include "torquesize/sizing.h"
 #include "torquesize/stiffness.h"
 #include "yaml_doc.h"
@@ -441,8 +442,10 @@ struct ts_opt {
   double terms[TS_TERM_COUNT * TS_MAX_DOF];
   double* mwork;  // (4 n^2) ts_modes() for frequency_min, else NULL
   double w2[TS_MAX_DOF];
-  double fmin;  // Hz, the lowest natural frequency of the last evaluation
-  int defl;     // 1 when deflection_max is a constraint
+  double fmin;       // Hz, the lowest natural frequency of the last evaluation
+  ts_reach_ws* rws;  // the reach's workspace when reach_min or max_reach needs it, else NULL
+  double reach_q[TS_MAX_DOF];  // the pose of the reach found for the last design
+  int defl;                    // 1 when deflection_max is a constraint
   double dmax;  // m, the largest static deflection of the tool in the last evaluation
 
   int nv;         // design variables
@@ -457,7 +460,6 @@ struct ts_opt {
   int* ep_limit;  // (nepi) and its limit
   double* util;   // (nepi) their utilisation at the last evaluation
   ts_joint_check* jc;  // (n) the limits checked at the last evaluation
-  double* md;          // (n) the mass matrix's diagonal at a sample (the drive trains use it)
   double fsign;        // +1 to minimise, -1 to maximise
   double fscale;       // |objective| at the start (1 when that is 0)
 
@@ -492,6 +494,7 @@ void ts_opt_destroy(ts_opt* o) {
   ts_model_destroy(o->work);
   ts_model_destroy(o->best);
   ts_task_destroy(o->task);
+  ts_reach_ws_destroy(o->rws);
   ts_traj_destroy(o->ttraj);
   ts_traj_destroy(o->btraj);
   ts_dyn_ws_destroy(o->ws);
@@ -503,7 +506,6 @@ void ts_opt_destroy(ts_opt* o) {
   free(o->ep_limit);
   free(o->util);
   free(o->jc);
-  free(o->md);
   free(o->x);
   free(o->G);
   free(o->con);
@@ -557,8 +559,8 @@ static int eval_design(ts_opt* o, const double* x, double* fnat, double* G, ts_o
       const double *q = tr->q + k * n, *qd = tr->qd + k * n, *qdd = tr->qdd + k * n;
       ts_dyn_inverse_ext(w, o->ws, o->s.method, o->tau, o->terms, q, qd, qdd,
                          tr->wrench ? tr->wrench + 6 * k : NULL);
-      ts_dyn_mass_diag(w, o->ws, o->md, q);
-      ts_metrics_add_ext(o->acc, tr->t[k], q, qd, qdd, o->tau, o->terms, o->md,
+      // (no mass-matrix diagonal: its only use, the largest inertia seen, is checked nowhere)
+      ts_metrics_add_ext(o->acc, tr->t[k], q, qd, qdd, o->tau, o->terms, NULL,
                          tr->wrench ? tr->wrench + 6 * k : NULL);
     }
     ok = ts_metrics_result(o->acc, o->jm, NULL) == TS_OK;
@@ -591,9 +593,17 @@ static int eval_design(ts_opt* o, const double* x, double* fnat, double* G, ts_o
 
   // objective
   double reach = 0, mass = 0;
-  for (int i = 0; i < w->n; i++) {
-    reach += w->joints[i].dv.length;
-    mass += w->joints[i].dv.link.mass;
+  for (int i = 0; i < w->n; i++) mass += w->joints[i].dv.link.mass;
+  if (o->rws) {
+    // the largest distance from the first joint's axis to the tool point over the ranges,
+    // tracked from the last design's pose (never above the reach: a reach_min it meets holds)
+    ts_reach_result rr;
+    if (ts_reach_track(w, o->rws, o->reach_q, &rr, NULL, 0) != TS_OK) {
+      rr.reach = 0;
+    } else {
+      memcpy(o->reach_q, rr.q, (size_t)w->n * sizeof *rr.q);
+    }
+    reach = rr.reach;
   }
   double umax = 0;
   for (int e = 0; e < o->nepi; e++) {
@@ -773,8 +783,7 @@ static int base_limits(ts_opt* o, const ts_traj* tr) {
     const double *q = tr->q + k * n, *qd = tr->qd + k * n, *qdd = tr->qdd + k * n;
     const double* wr = tr->wrench ? tr->wrench + 6 * k : NULL;
     ts_dyn_inverse_ext(w, o->ws, o->s.method, o->tau, o->terms, q, qd, qdd, wr);
-    ts_dyn_mass_diag(w, o->ws, o->md, q);
-    ts_metrics_add_ext(o->acc, tr->t[k], q, qd, qdd, o->tau, o->terms, o->md, wr);
+    ts_metrics_add_ext(o->acc, tr->t[k], q, qd, qdd, o->tau, o->terms, NULL, wr);
   }
   if (ts_metrics_result(o->acc, o->jm, NULL) != TS_OK) return -1;
   (void)ts_check_limits(w, NULL, o->d->margin, o->jm, o->jc);
@@ -809,8 +818,7 @@ static ts_status opt_create(ts_opt** out, const ts_model* m, const ts_traj* tr, 
   if (!o->base || !o->work || !o->best) goto nomem;
   o->ws = ts_dyn_ws_create(m);
   o->acc = ts_metrics_create(o->work);
-  if (!o->ws || !o->acc || !ALLOC(o->jm, m->n) || !ALLOC(o->x, o->nv) || !ALLOC(o->jc, m->n) ||
-      !ALLOC(o->md, m->n)) {
+  if (!o->ws || !o->acc || !ALLOC(o->jm, m->n) || !ALLOC(o->x, o->nv) || !ALLOC(o->jc, m->n)) {
     goto nomem;
   }
   // the drive trains' record sized once: the evaluations' sample loops allocate nothing
@@ -851,6 +859,23 @@ static ts_status opt_create(ts_opt** out, const ts_model* m, const ts_traj* tr, 
     return TS_ERR_INPUT;
   }
   if (!isnan(d->reach_min)) o->def[o->ncon++] = (con_def){CON_REACH, 0};
+  if (!isnan(d->reach_min) || d->objective == TS_OBJ_MAX_REACH) {
+    // reach as SPEC.md defines it: searched in full for the start design, then tracked from
+    // design to design by a local polish (ts_reach_track), and searched in full again for the
+    // result
+    ts_reach_settings rs = ts_reach_default_settings();
+    rs.polish_evaluations = 300;  // each tracking step starts near its maximum
+    rs.xtol = 1e-8;
+    st = ts_reach_ws_create(&o->rws, m, &rs);
+    if (st != TS_OK) goto nomem;
+    ts_reach_result rr;
+    st = ts_reach(o->work, o->rws, &rr, err, err_sz);
+    if (st != TS_OK) {
+      ts_opt_destroy(o);
+      return st;
+    }
+    memcpy(o->reach_q, rr.q, (size_t)m->n * sizeof *rr.q);
+  }
   if (!isnan(d->mass_max)) o->def[o->ncon++] = (con_def){CON_MASS, 0};
   if (!isnan(d->frequency_min)) {
     o->def[o->ncon++] = (con_def){CON_FREQ, 0};
@@ -1157,6 +1182,21 @@ ts_status ts_opt_run(ts_opt* o, ts_opt_result* r) {
   if (eval_design(o, r->x, &fb, o->G, o->best_con, NULL, 0) != 0) return TS_ERR_INTERNAL;
   (void)ts_model_assign(o->best, o->work);
   if (o->task && traj_copy(&o->btraj, o->ttraj) != 0) return TS_ERR_NOMEM;
+  if (o->rws) {
+    // the result's reach searched in full: at least the tracked one
+    ts_reach_result rr;
+    if (ts_reach(o->best, o->rws, &rr, NULL, 0) == TS_OK) {
+      for (int k = 0; k < o->ncon; k++) {
+        ts_opt_constraint* c = &o->best_con[k];
+        if (o->def[k].joint != CON_REACH || !(rr.reach > c->value)) continue;
+        c->value = rr.reach;
+        c->excess = c->bound - c->value;
+        c->holds = c->excess <= 0;
+        c->binding = c->holds && fabs(c->excess) <= o->s.binding_tol * c->limit;
+      }
+      if (d->objective == TS_OBJ_MAX_REACH && rr.reach > fb) fb = rr.reach;
+    }
+  }
   r->traj = o->task ? o->btraj : o->tr;
   r->feasible = o->best_feas;
   r->objective = fb;

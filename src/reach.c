@@ -32,7 +32,7 @@ struct ts_reach_ws {
 
 const char* ts_reach_method_name(ts_reach_method m) {
   static const char* const names[TS_REACH_METHOD_COUNT] = {"constant", "closed-form", "grid",
-                                                           "global"};
+                                                           "global", "local"};
   return (unsigned)m < TS_REACH_METHOD_COUNT ? names[m] : NULL;
 }
 
@@ -419,10 +419,9 @@ static double upper_bound(const ts_model* m, ts_reach_ws* W, const double* q) {
   return b + sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
 }
 
-ts_status ts_reach(const ts_model* m, ts_reach_ws* W, ts_reach_result* out, char* err,
-                   size_t err_sz) {
-  if (err && err_sz) err[0] = 0;
-  if (!m || !W || !out || m->n != W->n) return TS_ERR_USAGE;
+// the search's set-up for m: its first axis and the joints' ranges (and where the first joint is
+// held); TS_ERR_INPUT (message in err) for a prismatic joint without a range
+static ts_status setup(const ts_model* m, ts_reach_ws* W, char* err, size_t err_sz) {
   int n = m->n;
   W->m = m;
   first_axis(m, W->z0, W->p0);
@@ -445,6 +444,60 @@ ts_status ts_reach(const ts_model* m, ts_reach_ws* W, ts_reach_result* out, char
     W->lo[k] = r[0], W->hi[k] = r[1];
     W->q0[k] = r[0] <= 0 && 0 <= r[1] ? 0.0 : 0.5 * (r[0] + r[1]);
   }
+  return TS_OK;
+}
+
+// the result at the pose W->q
+static void result(const ts_model* m, ts_reach_ws* W, ts_reach_method method, int evals,
+                   ts_reach_result* out) {
+  int n = m->n;
+  memset(out, 0, sizeof *out);
+  ts_dyn_link_pose(m, W->w, NULL, out->p, n, W->q);
+  out->reach = sqrt(dist2(out->p, W->p0, W->z0));
+  memcpy(out->q, W->q, (size_t)n * sizeof *out->q);
+  out->bound = upper_bound(m, W, W->q);
+  out->proven = !isnan(out->bound) && out->reach >= out->bound - 1e-9;
+  out->method = method;
+  out->vars = W->nv;
+  out->evaluations = evals + 1;
+}
+
+ts_status ts_reach_track(const ts_model* m, ts_reach_ws* W, const double* q_start,
+                         ts_reach_result* out, char* err, size_t err_sz) {
+  if (err && err_sz) err[0] = 0;
+  if (!m || !W || !q_start || !out || m->n != W->n) return TS_ERR_USAGE;
+  ts_status st = setup(m, W, err, err_sz);
+  if (st != TS_OK) return st;
+  int n = m->n;
+  memcpy(W->q, W->q0, (size_t)n * sizeof *W->q);
+  W->evals = 0;
+  W->best_f = -1;
+  // every joint after the first (which changes nothing), from q_start clamped to the ranges
+  W->nv = 0;
+  double x[TS_MAX_DOF];
+  for (int k = 1; k < n; k++) {
+    W->var[W->nv] = k;
+    W->vlo[W->nv] = W->lo[k], W->vhi[W->nv] = W->hi[k];
+    x[W->nv] = fmin(fmax(q_start[k], W->lo[k]), W->hi[k]);
+    if (W->hi[k] > W->lo[k]) W->nv++;
+  }
+  if (W->nv > 0) {
+    (void)eval_x(W, x);  // the start itself: the result is never below it
+    st = run_nlopt(W, W->nv == 1 ? NLOPT_LN_COBYLA : NLOPT_LN_BOBYQA, x, W->s.polish_evaluations);
+    if (st != TS_OK) return st;
+    set_vars(W, W->best_x);
+  }
+  result(m, W, W->nv == 0 ? TS_REACH_CONSTANT : TS_REACH_LOCAL, W->evals, out);
+  return TS_OK;
+}
+
+ts_status ts_reach(const ts_model* m, ts_reach_ws* W, ts_reach_result* out, char* err,
+                   size_t err_sz) {
+  if (err && err_sz) err[0] = 0;
+  if (!m || !W || !out || m->n != W->n) return TS_ERR_USAGE;
+  int n = m->n;
+  ts_status st0 = setup(m, W, err, err_sz);
+  if (st0 != TS_OK) return st0;
   memcpy(W->q, W->q0, (size_t)n * sizeof *W->q);
   W->evals = 0;
   W->ncand = 0;
@@ -468,15 +521,6 @@ ts_status ts_reach(const ts_model* m, ts_reach_ws* W, ts_reach_result* out, char
   if (st != TS_OK) return st;
   // the best point, evaluated once more
   if (W->nv > 0) set_vars(W, W->best_x);
-  int evals = W->evals;
-  memset(out, 0, sizeof *out);
-  ts_dyn_link_pose(m, W->w, NULL, out->p, n, W->q);
-  out->reach = sqrt(dist2(out->p, W->p0, W->z0));
-  memcpy(out->q, W->q, (size_t)n * sizeof *out->q);
-  out->bound = upper_bound(m, W, W->q);
-  out->proven = !isnan(out->bound) && out->reach >= out->bound - 1e-9;
-  out->method = method;
-  out->vars = W->nv;
-  out->evaluations = evals + 1;
+  result(m, W, method, W->evals, out);
   return TS_OK;
 }

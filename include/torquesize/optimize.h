@@ -7,7 +7,9 @@
 //
 //   minimise   f(x)                          one of the objectives below
 //   subject to value_jl(x) <= (1 - margin) limit_jl(x)  every joint j and limit l that is set
-//              reach(x) >= reach_min         sum of link segment lengths (m), when given
+//              reach(x) >= reach_min         the largest distance from the first joint's axis to
+//                                            the tool point over the joint ranges (m, reach.h,
+//                                            found afresh for every design), when given
 //              mass(x)  <= mass_max          sum of link masses (kg), when given
 //              f1(x)    >= frequency_min     lowest natural frequency over the trajectory's poses
 //                                            (Hz, ts_modes(); free and unstable count as 0)
@@ -74,7 +76,7 @@ extern "C" {
 typedef enum ts_opt_objective {
   TS_OBJ_MIN_PEAK_UTILIZATION,  // min over x of max_j peak_j / peak limit_j (joints with a peak)
   TS_OBJ_MIN_MASS,              // min sum of link masses (kg)
-  TS_OBJ_MAX_REACH,             // max sum of link segment lengths (m)
+  TS_OBJ_MAX_REACH,             // max reach (m, reach.h)
   TS_OBJ_MAX_PAYLOAD,           // max payload.mass (kg), which must be a variable
   TS_OBJ_MIN_MAX_UTILIZATION,   // min over x of the largest utilisation of every limit `check`
                                 // tests: peak, RMS, speed, envelope and, where a drive train

@@ -53,10 +53,11 @@ typedef enum ts_reach_method {
   TS_REACH_CLOSED_FORM,  // depends on one angle: a degree-2 trigonometric polynomial (exact)
   TS_REACH_GRID,         // 1 or 2 variables: dense grid + local polish
   TS_REACH_GLOBAL,       // 3 or more: DIRECT-L and a Halton sample + local polish
+  TS_REACH_LOCAL,        // ts_reach_track: a local polish from a given pose (a lower bound)
   TS_REACH_METHOD_COUNT
 } ts_reach_method;
 
-// "constant", "closed-form", "grid", "global"; NULL for an out-of-range value.
+// "constant", "closed-form", "grid", "global", "local"; NULL for an out-of-range value.
 TS_API const char* ts_reach_method_name(ts_reach_method m);
 
 typedef struct ts_reach_settings {
@@ -111,6 +112,14 @@ TS_API void ts_reach_ws_destroy(ts_reach_ws* w);
 // range; TS_ERR_USAGE when w was made for another number of joints or an argument is NULL.
 TS_API ts_status ts_reach(const ts_model* m, ts_reach_ws* w, ts_reach_result* out, char* err,
                           size_t err_sz);
+
+// The reach tracked from a pose: a local polish (LN_BOBYQA, LN_COBYLA for one joint) of r over
+// the ranges from q_start (n; clamped into the ranges), so that its result is at least
+// r(q_start) and at most the reach. For a search over designs (the optimiser): seeded with the
+// previous design's pose, it follows the maximum as long as the design changes smoothly, for a
+// few hundred evaluations instead of ts_reach's thousands. Errors as ts_reach.
+TS_API ts_status ts_reach_track(const ts_model* m, ts_reach_ws* w, const double* q_start,
+                                ts_reach_result* out, char* err, size_t err_sz);
 
 // r(q) = |(p(q) - p0) x z0| (m), the distance of the tool point from the first joint's axis at q
 // (n). Allocates nothing.

@@ -915,10 +915,20 @@ static void write_html(rep* R, FILE* f, ts_status* st) {
   }
   fputs("</div>\n", f);
   if (!isnan(r->max_speed_factor)) {
-    fprintf(f,
-            "<p>Fastest: the cycle holds every limit up to <b>%.4g&times;</b> its speed "
-            "(<code>--speed %.4g</code>); then ",
-            round_down(r->max_speed_factor, 4), round_down(r->max_speed_factor, 4));
+    if (r->speed_rule == TS_SPEED_KEEP_DWELLS) {
+      fprintf(f,
+              "<p>Fastest: the motion between rests holds every limit up to <b>%.4g&times;</b> "
+              "its speed, the dwells (%.4g s) kept: a cycle of %.4g s (from %.4g s); then ",
+              round_down(r->max_speed_factor, 4), r->dwell_time, r->max_speed_cycle,
+              r->search_duration);
+    } else {
+      fprintf(f,
+              "<p>Fastest: the cycle holds every limit up to <b>%.4g&times;</b> its speed "
+              "(<code>--speed %.4g</code>, the dwells scaled too): a cycle of %.4g s (from "
+              "%.4g s); then ",
+              round_down(r->max_speed_factor, 4), round_down(r->max_speed_factor, 4),
+              r->max_speed_cycle, r->search_duration);
+    }
     html_text(f, r->binding ? r->binding : "");
     fputs(" binds.</p>\n", f);
   }
@@ -1119,8 +1129,13 @@ static void write_md(rep* R, FILE* f) {
   if (src[0]) fprintf(f, "%s\n\n", src);
   fprintf(f, "**%s**\n\n", r->pass ? "PASS: every limit holds" : "FAIL: a limit is exceeded");
   if (!isnan(r->max_speed_factor)) {
-    fprintf(f, "Fastest: every limit holds up to %.4g times the speed; then %s binds.\n\n",
-            round_down(r->max_speed_factor, 4), r->binding ? r->binding : "");
+    fprintf(f,
+            "Fastest: every limit holds up to %.4g times the speed (%s); a cycle of %.4g s "
+            "(from %.4g s); then %s binds.\n\n",
+            round_down(r->max_speed_factor, 4),
+            r->speed_rule == TS_SPEED_KEEP_DWELLS ? "of the motion, the dwells kept"
+                                                  : "of every sample, the dwells scaled too",
+            r->max_speed_cycle, r->search_duration, r->binding ? r->binding : "");
   }
   // the selection, as the HTML has it
   const ts_parts_selection* ps = R->in->parts_sel;

@@ -240,6 +240,11 @@ ts_status ts_report_write_json_cases(FILE* f, const ts_check_result* r, const ts
     fputs("  \"binding\": ", f);
     ts_json_string(f, r->binding ? r->binding : "");
     fputs(",\n", f);
+    // how the factor runs the cycle faster, and the cycle it makes
+    fprintf(f, "  \"speed_rule\": \"%s\",\n  ", ts_speed_rule_name(r->speed_rule));
+    key_num(f, "max_speed_cycle_time", r->max_speed_cycle, ",\n  ");
+    key_num(f, "search_cycle_time", r->search_duration, ",\n  ");
+    key_num(f, "dwell_time", r->dwell_time, ",\n");
   }
   fputs("  \"arm\": {", f);
   key_num(f, "peak_power", r->arm->peak_power, ", ");

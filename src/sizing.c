@@ -744,17 +744,38 @@ int ts_check_limits(const ts_model* m, const ts_budget* budget, double margin,
 
 // does the trajectory pass at speed factor S? (copy: the scaled samples; jm, jc: per joint)
 static int passes_at(const ts_model* m, ts_dyn_ws* w, ts_method method, const ts_traj* tr,
-                     ts_traj* copy, const ts_budget* b, double margin, double S,
+                     ts_traj* copy, const ts_budget* b, double margin, ts_speed_rule rule, double S,
                      ts_joint_metrics* jm, ts_joint_check* jc) {
-  ts_traj_copy_scaled(copy, tr, S);
+  if (rule == TS_SPEED_KEEP_DWELLS) {
+    ts_traj_copy_keep_dwells(copy, tr, S);
+  } else {
+    ts_traj_copy_scaled(copy, tr, S);
+  }
   if (ts_metrics_traj_at(m, w, method, copy, ts_budget_ambient(b), jm, NULL) != TS_OK) return 0;
   return ts_check_limits(m, b, margin, jm, jc);
+}
+
+const char* ts_speed_rule_name(ts_speed_rule r) {
+  switch (r) {
+    case TS_SPEED_KEEP_DWELLS: return "keep_dwells";
+    case TS_SPEED_SCALE_ALL: return "scale_all";
+    default: return "?";
+  }
 }
 
 ts_status ts_find_speed(const ts_model* m, ts_dyn_ws* w, ts_method method, const ts_traj* tr,
                         const ts_budget* budget, double margin, double* S, int* joint,
                         ts_limit* limit) {
-  if (tr->ndof != m->n || tr->ns < 2) return TS_ERR_USAGE;
+  return ts_find_speed_rule(m, w, method, tr, budget, margin, TS_SPEED_SCALE_ALL, S, joint, limit,
+                            NULL);
+}
+
+ts_status ts_find_speed_rule(const ts_model* m, ts_dyn_ws* w, ts_method method, const ts_traj* tr,
+                             const ts_budget* budget, double margin, ts_speed_rule rule, double* S,
+                             int* joint, ts_limit* limit, double* cycle) {
+  if (tr->ndof != m->n || tr->ns < 2 || (unsigned)rule >= TS_SPEED_RULE_COUNT) {
+    return TS_ERR_USAGE;
+  }
   ts_traj* copy = ts_traj_create(tr->ndof, tr->ns);
   ts_joint_metrics* jm = calloc((size_t)m->n, sizeof *jm);
   ts_joint_check* jc = calloc((size_t)m->n, sizeof *jc);
@@ -766,9 +787,9 @@ ts_status ts_find_speed(const ts_model* m, ts_dyn_ws* w, ts_method method, const
   }
   // bracket: lo passes, hi fails
   double lo, hi;
-  if (passes_at(m, w, method, tr, copy, budget, margin, 1.0, jm, jc)) {
+  if (passes_at(m, w, method, tr, copy, budget, margin, rule, 1.0, jm, jc)) {
     lo = 1.0, hi = 2.0;
-    while (passes_at(m, w, method, tr, copy, budget, margin, hi, jm, jc)) {
+    while (passes_at(m, w, method, tr, copy, budget, margin, rule, hi, jm, jc)) {
       lo = hi, hi *= 2;
       if (hi > 1073741824.0) {
         st = TS_ERR_INPUT;  // nothing binds
@@ -777,7 +798,7 @@ ts_status ts_find_speed(const ts_model* m, ts_dyn_ws* w, ts_method method, const
     }
   } else {
     hi = 1.0, lo = 0.5;
-    while (!passes_at(m, w, method, tr, copy, budget, margin, lo, jm, jc)) {
+    while (!passes_at(m, w, method, tr, copy, budget, margin, rule, lo, jm, jc)) {
       hi = lo, lo /= 2;
       if (lo < 1.0 / 1073741824.0) {
         st = TS_ERR_INPUT;  // a limit fails however slow (gravity alone, say)
@@ -787,15 +808,16 @@ ts_status ts_find_speed(const ts_model* m, ts_dyn_ws* w, ts_method method, const
   }
   while ((hi - lo) > 1e-4 * lo) {
     double mid = 0.5 * (lo + hi);
-    if (passes_at(m, w, method, tr, copy, budget, margin, mid, jm, jc)) {
+    if (passes_at(m, w, method, tr, copy, budget, margin, rule, mid, jm, jc)) {
       lo = mid;
     } else {
       hi = mid;
     }
   }
   // what binds: the largest utilisation at the fastest passing factor
-  passes_at(m, w, method, tr, copy, budget, margin, lo, jm, jc);
+  passes_at(m, w, method, tr, copy, budget, margin, rule, lo, jm, jc);
   *S = lo;
+  if (cycle) *cycle = copy->t[copy->ns - 1] - copy->t[0];
   *joint = 0;
   *limit = jc[0].binding;
   for (int i = 1; i < m->n; i++) {

@@ -737,3 +737,54 @@ void ts_traj_copy_scaled(ts_traj* dst, const ts_traj* src, double S) {
   if (dst->wrench && src->wrench) memcpy(dst->wrench, src->wrench, src->ns * 6 * sizeof(double));
   ts_traj_scale_speed(dst, S);
 }
+
+// the rest thresholds of a trajectory: TS_REST_TOL times its largest |qd| and |qdd|
+static void rest_tol(const ts_traj* tr, double* tv, double* ta) {
+  size_t nq = tr->ns * (size_t)tr->ndof;
+  double v = 0, a = 0;
+  for (size_t i = 0; i < nq; i++) {
+    v = fmax(v, fabs(tr->qd[i]));
+    a = fmax(a, fabs(tr->qdd[i]));
+  }
+  *tv = TS_REST_TOL * v, *ta = TS_REST_TOL * a;
+}
+
+// is sample k at rest: every joint within the thresholds
+static int at_rest(const ts_traj* tr, size_t k, double tv, double ta) {
+  const double *qd = tr->qd + k * (size_t)tr->ndof, *qdd = tr->qdd + k * (size_t)tr->ndof;
+  for (int j = 0; j < tr->ndof; j++) {
+    if (!(fabs(qd[j]) <= tv) || !(fabs(qdd[j]) <= ta)) return 0;
+  }
+  return 1;
+}
+
+double ts_traj_dwell_time(const ts_traj* tr) {
+  if (!tr || tr->ns < 2) return 0;
+  double tv, ta, dwell = 0;
+  rest_tol(tr, &tv, &ta);
+  int prev = at_rest(tr, 0, tv, ta);
+  for (size_t k = 1; k < tr->ns; k++) {
+    int cur = at_rest(tr, k, tv, ta);
+    if (prev && cur) dwell += tr->t[k] - tr->t[k - 1];
+    prev = cur;
+  }
+  return dwell;
+}
+
+void ts_traj_copy_keep_dwells(ts_traj* dst, const ts_traj* src, double S) {
+  ts_traj_copy_scaled(dst, src, S);
+  if (src->ns < 2 || !(S > 0.0) || !isfinite(S)) return;
+  double tv, ta;
+  rest_tol(src, &tv, &ta);
+  // times run by stretches from an anchor a: t'[k] = t'[a] + (t[k] - t[a]) in a dwell,
+  // t'[a] + (t[k] - t[a]) / S while moving, so no rounding accumulates within a stretch
+  size_t a = 0;
+  int prev = at_rest(src, 0, tv, ta), dwelling = -1;
+  for (size_t k = 1; k < src->ns; k++) {
+    int cur = at_rest(src, k, tv, ta), dwell = prev && cur;
+    if (dwell != dwelling) a = k - 1, dwelling = dwell;
+    double dt = src->t[k] - src->t[a];
+    dst->t[k] = dst->t[a] + (dwell ? dt : dt / S);
+    prev = cur;
+  }
+}

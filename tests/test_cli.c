@@ -511,7 +511,7 @@ static void cli_report_files(void** state) {
   assert_non_null(strstr(text, "Largest utilisation per joint"));
   assert_non_null(strstr(text, "shoulder: torque and its terms"));
   assert_contains(html, "Selected actuators");
-  assert_contains(html, "Fastest: the cycle holds every limit up to");
+  assert_contains(html, "Fastest: the motion between rests holds every limit up to");
   assert_null(strstr(html, "src=\""));  // self-contained: no external images or scripts
   assert_contains(slurp("rep/report.md"), "| joint | peak abs(tau) |");
   assert_contains(slurp("rep/report.json"), "\"selection\": {\"all_fit\":");
@@ -526,16 +526,18 @@ static void cli_report_files(void** state) {
   assert_string_equal(slurp("taken"), "keep\n");
 }
 
-// check --find-speed: the factor found passes, 0.1 % faster fails
+// check --find-speed-scale-dwells (every sample scaled, as --speed does): the factor found
+// passes as --speed, 0.1 % faster fails
 static void cli_find_speed(void** state) {
   (void)state;
   int rc =
       run("%s check %s/data/puma560.yaml %s/trajectories/puma560_pick_place.csv --margin 0.1 "
-          "--find-speed --json fs.json",
+          "--find-speed-scale-dwells --json fs.json",
           TS_CLI, TS_SOURCE_DIR, TS_SOURCE_DIR);
   assert_int_equal(rc, 0);
   assert_contains(slurp("stdout.txt"), "fastest: --speed ");
   const char* js = slurp("fs.json");
+  assert_contains(js, "\"speed_rule\": \"scale_all\"");
   const char* at = strstr(js, "\"max_speed_factor\": ");
   assert_non_null(at);
   double S = strtod(at + 20, NULL);

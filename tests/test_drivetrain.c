@@ -742,20 +742,29 @@ static void cli_first_user_findings(void** state) {
   assert_int_equal(run("%s check arm.yaml move.csv --actuators merge.yaml", TS_CLI), 2);
   assert_contains(slurp("stderr.txt"),
                   "merge.yaml:3:5: error: merge keys ('<<') are not supported");
-  // the printed fastest speed passes when pasted back
+  // the printed fastest speed, the dwells kept: the line the README's set-up shows (its demo
+  // prints it)
   assert_int_equal(run("%s check %s/data/puma560.yaml %s/trajectories/puma560_pick_place.csv "
                        "--margin 0.1 --find-speed",
                        TS_CLI, S, S),
                    0);
   const char* out = slurp("stdout.txt");
-  const char* f = strstr(out, "fastest: --speed ");
+  const char* f = strstr(out, "fastest: the motion ");
   assert_non_null(f);
-  double factor = strtod(f + strlen("fastest: --speed "), NULL);
-  // the factor the README's set-up shows (its demo prints this line)
+  double factor = strtod(f + strlen("fastest: the motion "), NULL);
   char shown[128];
-  snprintf(shown, sizeof shown, "fastest: --speed %.5g holds every limit", factor);
+  snprintf(shown, sizeof shown, "fastest: the motion %.5g times faster, the dwells kept", factor);
   assert_non_null(readme_block("sh .ci/setup.sh demo"));
   assert_contains(readme_block("sh .ci/setup.sh demo"), shown);
+  // the old rule's factor (every sample scaled) passes when pasted back as --speed
+  assert_int_equal(run("%s check %s/data/puma560.yaml %s/trajectories/puma560_pick_place.csv "
+                       "--margin 0.1 --find-speed-scale-dwells",
+                       TS_CLI, S, S),
+                   0);
+  out = slurp("stdout.txt");
+  f = strstr(out, "fastest: --speed ");
+  assert_non_null(f);
+  factor = strtod(f + strlen("fastest: --speed "), NULL);
   assert_int_equal(run("%s check %s/data/puma560.yaml %s/trajectories/puma560_pick_place.csv "
                        "--margin 0.1 --speed %.5g",
                        TS_CLI, S, S, factor),

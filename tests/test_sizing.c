@@ -278,7 +278,9 @@ static void json_round_trip(void** state) {
   ts_joint_check jc;
   assert_int_equal(ts_metrics_traj(m, ws, TS_METHOD_LE, tr, &jm, &am), TS_OK);
   int pass = ts_check_limits(m, NULL, 0.1, &jm, &jc);
-  ts_check_result r = {m, TS_METHOD_LE, 1.0, 0.1, &am, &jm, &jc, pass, NAN, NULL, NULL, NULL, NULL, NULL, NULL};
+  ts_check_result r = {m,   TS_METHOD_LE, 1.0,  0.1,  &am,  &jm,  &jc,  pass,
+                       NAN, NULL,         NULL, NULL, NULL, NULL, NULL, TS_SPEED_KEEP_DWELLS,
+                       NAN, NAN,          NAN};
   char path[] = "/tmp/ts_json_XXXXXX";
   int fd = mkstemp(path);
   FILE* f = fdopen(fd, "w");
@@ -332,9 +334,11 @@ static void json_round_trip(void** state) {
   size_t len = fread(text, 1, sizeof text - 1, f);
   text[len] = 0;
   fclose(f);
-  const char* keys[] = {"\"model\": \"model\"", "\"method\": \"le\"", "\"samples\": 501",
-                        "\"margin\": 0.1", "\"pass\": ", "\"unit\": \"N*m\"", "\"peak_time\"",
-                        "\"gravity_peak\"", "\"peak_power\"", "\"limits\": {\"peak\": 30",
+  const char* keys[] = {"\"model\": \"model\"", "\"method\": \"le\"",
+                        "\"samples\": 501",     "\"margin\": 0.1",
+                        "\"pass\": ",           "\"unit\": \"N*m\"",
+                        "\"peak_time\"",        "\"gravity_peak\"",
+                        "\"peak_power\"",       "\"limits\": {\"peak\": 30",
                         "\"continuous\": null", "\"utilization\""};
   for (size_t k = 0; k < sizeof keys / sizeof keys[0]; k++) {
     if (!strstr(text, keys[k])) fail_msg("no %s in\n%s", keys[k], text);
@@ -369,7 +373,7 @@ static void sine_peak_and_rms(void** state) {
   ts_arm_metrics am;
   assert_int_equal(ts_metrics_traj(m, ws, TS_METHOD_RNE, tr, &jm, &am), TS_OK);
   double amp = fabs(k - mass * w * w) * A;
-  assert_close(jm.peak, amp, 1e-7);            // the samples come within 1e-7 of the crest
+  assert_close(jm.peak, amp, 1e-7);             // the samples come within 1e-7 of the crest
   assert_close(jm.rms, amp / sqrt(2.0), 1e-7);  // trapezoid rule, O(h^2)
   assert_close(jm.max_speed, A * w, 1e-12);     // qd = A w at t = 0
   assert_close(am.duration, T, 1e-15);

@@ -36,6 +36,10 @@ typedef struct ts_check_result {
   const ts_budget* budget;        // the budget in force (its source, life, ambient), or NULL
   const ts_parts* parts;          // with a gear and motor selection: the catalogues
   const ts_parts_selection* parts_sel;  // and the choice (NULL without)
+  ts_speed_rule speed_rule;             // how max_speed_factor runs the trajectory faster
+  double max_speed_cycle;               // the cycle's duration at max_speed_factor by that rule (s)
+  double dwell_time;       // the searched trajectory's dwell time (s) (ts_traj_dwell_time)
+  double search_duration;  // the searched trajectory's duration (s): the cycle at factor 1
 } ts_check_result;
 
 // The check JSON of SPEC.md, with these additions per joint: peak_term, cubic_mean,

@@ -262,6 +262,26 @@ TS_API ts_status ts_find_speed(const ts_model* m, ts_dyn_ws* w, ts_method method
                                const ts_budget* budget, double margin, double* S, int* joint,
                                ts_limit* limit);
 
+// How a speed factor S runs the trajectory faster.
+typedef enum ts_speed_rule {
+  TS_SPEED_KEEP_DWELLS,  // the motion between rests S times faster, every dwell (the gripper's
+                         // time at a pick or place) its length: ts_traj_copy_keep_dwells
+  TS_SPEED_SCALE_ALL,    // every sample: t / S, dwells too (ts_traj_copy_scaled, --speed)
+  TS_SPEED_RULE_COUNT
+} ts_speed_rule;
+
+// "keep_dwells", "scale_all".
+TS_API const char* ts_speed_rule_name(ts_speed_rule r);
+
+// ts_find_speed with the trajectory run faster by rule: the same search and tolerance for the
+// largest S that passes. *cycle (may be NULL) gets the duration of the trajectory run at *S by
+// the rule (s): T_move / S + T_dwell keeping the dwells, T / S scaling all. ts_find_speed is
+// this with TS_SPEED_SCALE_ALL.
+TS_API ts_status ts_find_speed_rule(const ts_model* m, ts_dyn_ws* w, ts_method method,
+                                    const ts_traj* tr, const ts_budget* budget, double margin,
+                                    ts_speed_rule rule, double* S, int* joint, ts_limit* limit,
+                                    double* cycle);
+
 #ifdef __cplusplus
 }
 #endif

@@ -57,6 +57,23 @@ TS_API void ts_traj_scale_speed(ts_traj* tr, double S);
 // wrench is copied where dst has one (ts_traj_alloc_wrench); a dst without one keeps none.
 TS_API void ts_traj_copy_scaled(ts_traj* dst, const ts_traj* src, double S);
 
+// A sample is at rest when every joint has |qd| <= TS_REST_TOL v and |qdd| <= TS_REST_TOL a,
+// v and a the largest |qd| and |qdd| of any joint at any sample of the trajectory (a trajectory
+// that never moves is at rest throughout). A dwell is a run of consecutive rest samples with
+// non-zero duration: every interval t[k+1] - t[k] whose two samples are at rest is dwell time.
+#define TS_REST_TOL 1e-9
+
+// The trajectory's dwell time (s): the sum of the intervals between two rest samples.
+TS_API double ts_traj_dwell_time(const ts_traj* tr);
+
+// dst (same ndof and ns, caller-owned) becomes src with its motion S times faster and its dwells
+// kept (S > 0): an interval between two rest samples keeps its length, every other is divided by
+// S, so each moving stretch runs as ts_traj_copy_scaled would run it; qd *= S, qdd *= S^2 at every
+// sample (a rest sample stays at rest within the tolerance); q, and the wrench where dst has one,
+// copied. The first time is t[0] / S, as ts_traj_copy_scaled's. Duration: T_move / S + T_dwell.
+// Allocates nothing.
+TS_API void ts_traj_copy_keep_dwells(ts_traj* dst, const ts_traj* src, double S);
+
 //------------------------------------------------------------------------------------------------
 // Streaming reader (memory independent of the trajectory's length)
 //------------------------------------------------------------------------------------------------

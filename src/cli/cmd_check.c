@@ -1,5 +1,6 @@
 // torquesize check MODEL TRAJ [--budget YAML] [--margin F] [--json FILE] [--junit FILE]
-//                  [--baseline OLD.json] [--speed S] [--method le|rne] [--worst] [--stop 0|1]
+//                  [--baseline OLD.json] [--find-speed] [--find-speed-scale-dwells] [--speed S]
+//                  [--method le|rne] [--worst] [--stop 0|1]
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -10,8 +11,9 @@
 
 static const char* usage =
     "usage: torquesize check MODEL TRAJ [--budget YAML] [--margin F] [--json FILE]\n"
-    "                        [--junit FILE] [--baseline OLD.json] [--find-speed] [--speed S]\n"
-    "                        [--method le|rne] [--worst] [--stop 0|1]\n"
+    "                        [--junit FILE] [--baseline OLD.json] [--find-speed]\n"
+    "                        [--find-speed-scale-dwells] [--speed S] [--method le|rne]\n"
+    "                        [--worst] [--stop 0|1]\n"
     "\n"
     "Compares each joint's peak |tau|, RMS tau, peak |qd| and torque-speed envelope with its\n"
     "limits (the model's actuator limits, overridden by the budget), and where a joint has a\n"
@@ -28,7 +30,12 @@ static const char* usage =
     "  --json FILE       the check as JSON ('-' for standard output)\n"
     "  --junit FILE      JUnit XML, one testcase per joint and limit\n"
     "  --baseline FILE   an earlier --json output: print how each utilisation moved\n"
-    "  --find-speed      also find the largest --speed for which every limit holds\n"
+    "  --find-speed      also find the largest speed factor for which every limit holds,\n"
+    "                    the motion between rests that many times faster and every dwell\n"
+    "                    (all joints at rest) its length; prints the cycle time there\n"
+    "  --find-speed-scale-dwells\n"
+    "                    as --find-speed, every sample that many times faster, the dwells\n"
+    "                    too (as --speed runs it)\n"
     "  --speed S         run the trajectory S times faster\n"
     "  --method le|rne   dynamics method (default le)\n"
     "  --worst           also check each joint's worst holding torque over the joint ranges\n"
@@ -230,12 +237,15 @@ static int print_worst(const ts_model* m, const ts_check_cases* w, double margin
 int ts_cmd_check(int argc, char** argv) {
   const char *pos[2] = {NULL, NULL}, *budget_path = NULL, *json_path = NULL;
   const char *junit_path = NULL, *baseline_path = NULL, *stop_s = NULL;
-  int find_speed = 0, worst = 0;
+  int find_speed = 0, scale_dwells = 0, worst = 0;
   ts_cli_common o = ts_cli_common_defaults();
   const ts_cli_valued valued[] = {{"--budget", &budget_path}, {"--json", &json_path},
                                   {"--junit", &junit_path},   {"--baseline", &baseline_path},
                                   {"--stop", &stop_s},        {NULL, NULL}};
-  const ts_cli_flag flags[] = {{"--find-speed", &find_speed}, {"--worst", &worst}, {NULL, NULL}};
+  const ts_cli_flag flags[] = {{"--find-speed", &find_speed},
+                               {"--find-speed-scale-dwells", &scale_dwells},
+                               {"--worst", &worst},
+                               {NULL, NULL}};
   const ts_cli_spec spec = {usage, "smg" TS_CLI_MODEL_OPTS,     valued, flags, pos,
                             2,     "check needs MODEL and TRAJ"};
   int rc;
@@ -296,8 +306,10 @@ int ts_cmd_check(int argc, char** argv) {
   double margin = ts_cli_margin(&o, budget);
   ts_metrics_set_ambient(J.acc, ts_budget_ambient(budget));
 
-  double max_factor = NAN;
+  double max_factor = NAN, max_cycle = NAN, dwell = NAN, searched = NAN;
   char binding[TS_NAME_MAX + 40] = "";
+  ts_speed_rule rule = scale_dwells ? TS_SPEED_SCALE_ALL : TS_SPEED_KEEP_DWELLS;
+  find_speed |= scale_dwells;
   if (find_speed) {
     // the whole trajectory in memory: the search runs it at many speeds
     ts_traj* tr = NULL;
@@ -309,7 +321,10 @@ int ts_cmd_check(int argc, char** argv) {
     }
     int bj;
     ts_limit bl;
-    st = ts_find_speed(m, J.w, o.method, tr, budget, margin, &max_factor, &bj, &bl);
+    st = ts_find_speed_rule(m, J.w, o.method, tr, budget, margin, rule, &max_factor, &bj, &bl,
+                            &max_cycle);
+    dwell = ts_traj_dwell_time(tr);
+    searched = tr->t[tr->ns - 1] - tr->t[0];
     if (st == TS_OK) {
       snprintf(binding, sizeof binding, "%s.%s", m->joints[bj].name, ts_limit_name(bl));
     } else if (st != TS_ERR_INPUT) {
@@ -366,9 +381,10 @@ int ts_cmd_check(int argc, char** argv) {
     goto done;
   }
   int pass = ts_check_limits(m, budget, margin, jm, jc);
-  ts_check_result res = {m,    o.method, o.speed, margin,     &arm,
-                         jm,   jc,       pass,    max_factor, binding[0] ? binding : NULL,
-                         NULL, NULL,     budget,  NULL,       NULL};
+  ts_check_result res = {m,    o.method,  o.speed, margin,     &arm,
+                         jm,   jc,        pass,    max_factor, binding[0] ? binding : NULL,
+                         NULL, NULL,      budget,  NULL,       NULL,
+                         rule, max_cycle, dwell,   searched};
   if (worst) {
     // the worst holding torque of each joint over its range, against the limits in force
     ts_worst* ws = NULL;
@@ -455,8 +471,18 @@ int ts_cmd_check(int argc, char** argv) {
             m->joints[wj].name, ts_limit_name(wc.binding));
       }
     } else {
-      printf("fastest: --speed %.5g holds every limit (binding %s)\n",
-             ts_cli_round_down(max_factor, 5), binding);
+      // the factor is cut, not rounded, so that it passes when used again
+      if (rule == TS_SPEED_KEEP_DWELLS) {
+        printf(
+            "fastest: the motion %.5g times faster, the dwells kept (%.4g s), holds every limit "
+            "(binding %s): a cycle of %.5g s (from %.5g s)\n",
+            ts_cli_round_down(max_factor, 5), dwell, binding, max_cycle, searched);
+      } else {
+        printf(
+            "fastest: --speed %.5g holds every limit (binding %s): every sample scaled, the "
+            "dwells too, a cycle of %.5g s (from %.5g s)\n",
+            ts_cli_round_down(max_factor, 5), binding, max_cycle, searched);
+      }
     }
   }
   rc = pass ? TS_EXIT_OK : TS_EXIT_LIMIT;

@@ -340,9 +340,10 @@ int ts_cmd_optimize(int argc, char** argv) {
   int json_stdout = json_path && strcmp(json_path, "-") == 0;
   if (!json_stdout) print_summary(m, d, &r, &before, &after);
   if (json_path) {
-    ts_check_result cr = {r.model,  o.method, o.speed,    d->margin, &after.arm,
-                          after.jm, after.jc, after.pass, NAN,       NULL,
-                          NULL,     NULL,     NULL,       NULL,      NULL};
+    ts_check_result cr = {
+        r.model, o.method, o.speed, d->margin, &after.arm, after.jm, after.jc, after.pass,
+        NAN,     NULL,     NULL,    NULL,      NULL,       NULL,     NULL,     TS_SPEED_KEEP_DWELLS,
+        NAN,     NAN,      NAN};
     ts_out out;
     if (ts_out_open(&out, json_path) != 0) {
       rc = TS_EXIT_INPUT;

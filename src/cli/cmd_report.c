@@ -1,5 +1,5 @@
 // torquesize report MODEL TRAJ [--catalog CSV] [-o DIR] [--budget YAML] [--margin F]
-//                   [--by mass|price] [--speed S] [--method le|rne]
+//                   [--by mass|price] [--speed S] [--method le|rne] [--find-speed-scale-dwells]
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -11,7 +11,7 @@
 static const char* usage =
     "usage: torquesize report MODEL TRAJ [--catalog CSV] [-o DIR] [--budget YAML] [--margin F]\n"
     "                         [--by mass|price] [--gears PATH --motors PATH] [--speed S]\n"
-    "                         [--method le|rne] [--stop 0|1]\n"
+    "                         [--method le|rne] [--stop 0|1] [--find-speed-scale-dwells]\n"
     "\n"
     "Actuator sizing report: DIR/report.html (one self-contained page with plots),\n"
     "DIR/report.md and DIR/report.json (the check JSON). With --catalog it also selects an\n"
@@ -31,13 +31,19 @@ static const char* usage =
     "  --method le|rne  dynamics method (default le)\n"
     "  --stop 0|1       also run an emergency stop of that category from every sample (see\n"
     "                   stop) and report it: stopping times, distances, gear torques\n"
+    "  --find-speed-scale-dwells\n"
+    "                   the fastest speed factor reported runs every sample faster, the\n"
+    "                   dwells too (as --speed); by default the motion between rests runs\n"
+    "                   faster and every dwell keeps its length (check --find-speed)\n"
     "\n" TS_CLI_MODEL_USAGE;
 
 int ts_cmd_report(int argc, char** argv) {
   const char *pos[2] = {NULL, NULL}, *cat_path = NULL, *dir = "report", *budget_path = NULL;
   const char* stop_s = NULL;
   const char *gears_path = NULL, *motors_path = NULL;
+  int scale_dwells = 0;
   ts_cli_common o = ts_cli_common_defaults();
+  const ts_cli_flag flags[] = {{"--find-speed-scale-dwells", &scale_dwells}, {NULL, NULL}};
   const ts_cli_valued valued[] = {{"--catalog", &cat_path},
                                   {"-o", &dir},
                                   {"--budget", &budget_path},
@@ -45,7 +51,7 @@ int ts_cmd_report(int argc, char** argv) {
                                   {"--motors", &motors_path},
                                   {"--stop", &stop_s},
                                   {NULL, NULL}};
-  const ts_cli_spec spec = {usage, "smgb" TS_CLI_MODEL_OPTS,     valued, NULL, pos,
+  const ts_cli_spec spec = {usage, "smgb" TS_CLI_MODEL_OPTS,     valued, flags, pos,
                             2,     "report needs MODEL and TRAJ"};
   int rc;
   if (ts_cli_parse(argc, argv, &spec, &o, &rc)) return rc;
@@ -191,18 +197,32 @@ int ts_cmd_report(int argc, char** argv) {
     goto done;
   }
   int pass = ts_check_limits(m, budget, margin, jm, jc);
-  // the fastest the cycle could run (relative to the trajectory at --speed, so times speed)
-  double factor = NAN;
+  // the fastest the cycle could run, relative to the trajectory as given (as check
+  // --find-speed): the one at --speed run back at 1 / speed, its dwells their length again
+  double factor = NAN, max_cycle = NAN, dwell = NAN, searched = NAN;
   char binding[TS_NAME_MAX + 40] = "";
+  ts_speed_rule rule = scale_dwells ? TS_SPEED_SCALE_ALL : TS_SPEED_KEEP_DWELLS;
   {
     int bj;
     ts_limit bl;
-    if (ts_find_speed(m, w, method, tr, budget, margin, &factor, &bj, &bl) == TS_OK) {
-      factor *= speed;
+    ts_traj* given = speed != 1.0 ? ts_traj_create(tr->ndof, tr->ns) : NULL;
+    if (speed != 1.0 && (!given || (tr->wrench && ts_traj_alloc_wrench(given) != TS_OK))) {
+      ts_traj_destroy(given);
+      ts_cli_error("out of memory");
+      rc = TS_EXIT_INTERNAL;
+      goto done;
+    }
+    if (given) ts_traj_copy_scaled(given, tr, 1.0 / speed);
+    const ts_traj* base = given ? given : tr;
+    if (ts_find_speed_rule(m, w, method, base, budget, margin, rule, &factor, &bj, &bl,
+                           &max_cycle) == TS_OK) {
       snprintf(binding, sizeof binding, "%s.%s", m->joints[bj].name, ts_limit_name(bl));
+      dwell = ts_traj_dwell_time(base);
+      searched = base->t[base->ns - 1] - base->t[0];
     } else {
       factor = NAN;
     }
+    ts_traj_destroy(given);
   }
   if (cat && (st = ts_select(m, tr, method, cat, by, margin, &chosen, &sel)) != TS_OK) {
     if (st == TS_ERR_INPUT) {
@@ -229,9 +249,14 @@ int ts_cmd_report(int argc, char** argv) {
                          cat ? &sel : NULL,
                          budget,
                          input ? parts : NULL,
-                         input ? &psel : NULL};
-  ts_check_result ires = {input, method, speed, margin, &iarm,  ijm,  ijc, ipass,
-                          NAN,   NULL,   NULL,  NULL,   budget, NULL, NULL};
+                         input ? &psel : NULL,
+                         rule,
+                         max_cycle,
+                         dwell,
+                         searched};
+  ts_check_result ires = {input, method, speed, margin, &iarm,  ijm,  ijc,  ipass,
+                          NAN,   NULL,   NULL,  NULL,   budget, NULL, NULL, TS_SPEED_KEEP_DWELLS,
+                          NAN,   NAN,    NAN};
   char psrc[600];
   snprintf(psrc, sizeof psrc, "%s, %s", gears_path ? gears_path : "",
            motors_path ? motors_path : "");

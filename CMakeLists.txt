@@ -176,7 +176,7 @@ if(TS_BUILD_TESTS)
   enable_testing()
   pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
   # one executable per module; one CTest entry per cmocka case (found in the source)
-  foreach(mod model model_write geometry urdf urdf_data trajectory waypoints ik dynamics external sizing drivetrain drivetrain_yaml modes forward simulate stop worst catalog select select_parts plot optimize sweep montecarlo fmt edge cli)
+  foreach(mod model model_write geometry urdf urdf_data trajectory waypoints ik dynamics external sizing find_speed drivetrain drivetrain_yaml modes forward simulate stop worst catalog select select_parts plot optimize sweep montecarlo fmt edge cli)
     add_executable(test_${mod} tests/test_${mod}.c)
     target_include_directories(test_${mod} PRIVATE src)
     target_compile_options(test_${mod} PRIVATE

@@ -1265,19 +1265,27 @@ ts_status ts_opt_pareto(const ts_model* m, const ts_traj* tr, const ts_waypoints
   if (lo.feasible) out[n++] = lo;
   for (int i = 1; i + 1 < points; i++) {
     double eps = lo.mass + (hi.mass - lo.mass) * (double)i / (double)(points - 1);
-    if (!(eps > lo.mass)) break;  // the two ends weigh the same: a front of one point
+    if (!(eps > lo.mass * (1 + 1e-12))) break;  // the two ends weigh the same
     dd.mass_max = eps;
     ts_opt_pareto_point pt;
     st = pareto_run(m, tr, task, speed, &dd, settings, &pt, err, err_sz);
     if (st != TS_OK) return st;
     if (pt.feasible) out[n++] = pt;
   }
-  if (hi.feasible) out[n++] = hi;
+  // (the least utilised design may be the lightest too: then the front is one point)
+  // (within 1e-9 relative: the searches' rounding, the IK's seeds)
+  const double tol = 1e-9;
+  if (hi.feasible && !(n > 0 && fabs(out[0].mass - hi.mass) <= tol * fabs(hi.mass) &&
+                       fabs(out[0].util - hi.util) <= tol * fabs(hi.util))) {
+    out[n++] = hi;
+  }
   for (int i = 0; i < n; i++) {
     out[i].dominated = 0;
+    double dm = tol * fabs(out[i].mass), du = tol * fabs(out[i].util);
     for (int k = 0; k < n && !out[i].dominated; k++) {
-      out[i].dominated = k != i && out[k].mass <= out[i].mass && out[k].util <= out[i].util &&
-                         (out[k].mass < out[i].mass || out[k].util < out[i].util);
+      out[i].dominated = k != i && out[k].mass <= out[i].mass + dm &&
+                         out[k].util <= out[i].util + du &&
+                         (out[k].mass < out[i].mass - dm || out[k].util < out[i].util - du);
     }
   }
   *nout = n;

@@ -33,6 +33,20 @@ run report report "$p" "$c" --catalog data/actuators/cobot_joints.csv -o "$out/r
 run optimize optimize data/planar2r_point.yaml trajectories/planar2r_pick_place_200hz.csv \
   --design data/planar2r_design.yaml -o "$out/o.yaml"
 run traj traj trajectories/planar2r_pick_place.yaml -o "$out/w.csv"
+run traj-cartesian traj trajectories/ur5e_cartesian.yaml --model data/ur5e.yaml -o "$out/wc.csv"
+# the tube arm on its Cartesian task: a short study (IK per design, modes, deflection), its front,
+# a sweep holding the task, the modes with the tubes' bending
+printf '%s\n' 'variables:' '  - {path: shoulder.length, min: 0.8, max: 1.2}' \
+  '  - {path: elbow.wall, min: 0.0015, max: 0.006}' 'objective: min_mass' \
+  'constraints: {margin: 0.1, frequency_min: 9, deflection_max: 0.0025}' 'max_evaluations: 12' \
+  > "$out/td.yaml"
+tt=trajectories/planar2r_tube_task.yaml
+run optimize-task optimize data/planar2r_tube.yaml "$tt" --design "$out/td.yaml" -o "$out/tl.yaml"
+run optimize-pareto optimize data/planar2r_tube.yaml "$tt" --design "$out/td.yaml" \
+  --pareto mass,utilization --points 3 -o "$out/front.csv" --plot "$out/front.svg"
+run sweep-task sweep data/planar2r_tube.yaml "$tt" --vary shoulder.length=0.8:0.9:0.1 --threads 2 \
+  -o "$out/swt.csv"
+run modes-tube modes data/planar2r_tube.yaml --at 0,0
 run sweep sweep "$p" "$c" --vary payload.mass=0:2:0.5 --threads 2 -o "$out/sw.csv" --plot "$out/sw.svg"
 run montecarlo montecarlo "$p" "$c" --vary 'payload.mass=normal(2,0.5)' --vary 'j3.link.com[0]=uniform(-0.05,0.05)' --draws 20 --threads 2 -o "$out/mc.csv" --json
 run montecarlo-merge montecarlo --merge "$out/mc.csv" -o "$out/mc2.csv"

@@ -46,6 +46,36 @@ static const char* effort_symbol(const ts_joint* j) {
   return j->type == TS_JOINT_PRISMATIC ? "F (N)" : "τ (N m)";
 }
 
+// one sentence on the links made as tubes and the bodies mounted on links, or 0 when there are
+// none: "Links: shoulder: aluminium tube 80 x 4 mm (2.579 kg, E I = 47.64 kN m²); ..."
+static int link_geometry(char* out, size_t sz, const ts_model* m) {
+  size_t n = 0;
+  int any = 0;
+  out[0] = 0;
+  for (int i = 0; i < m->n && n < sz; i++) {
+    const ts_joint* j = &m->joints[i];
+    if (j->shape != TS_SHAPE_TUBE && j->n_add == 0) continue;
+    n += (size_t)snprintf(out + n, sz - n, "%s%s:", any ? "; " : "Links: ", j->name);
+    any = 1;
+    if (j->shape == TS_SHAPE_TUBE && n < sz) {
+      const ts_tube* t = &j->tube;
+      n += (size_t)snprintf(out + n, sz - n, " %s tube %.4g x %.4g mm (%.4g kg, E I = %.4g kN m²)",
+                            t->material == TS_MAT_CUSTOM ? "custom" : ts_material_name(t->material),
+                            1e3 * t->outer_diameter, 1e3 * t->wall, j->dv.tube_mass,
+                            1e-3 * j->dv.bending);
+    }
+    if (j->n_add > 0 && n < sz) {
+      double ma = 0;
+      for (int k = 0; k < j->n_add; k++) ma += j->add[k].mass;
+      n += (size_t)snprintf(out + n, sz - n, "%s%d mounted bod%s of %.4g kg",
+                            j->shape == TS_SHAPE_TUBE ? ", with " : " ", j->n_add,
+                            j->n_add == 1 ? "y" : "ies", ma);
+    }
+  }
+  if (any && n < sz) snprintf(out + n, sz - n, ".");
+  return any;
+}
+
 static const char* effort_unit(const ts_joint* j) {
   return j->type == TS_JOINT_PRISMATIC ? "N" : "N m";
 }
@@ -962,6 +992,12 @@ static void write_html(rep* R, FILE* f, ts_status* st) {
           "</table>\n<p class=\"note\">Gravity [%g, %g, %g] m/s²; payload %g kg in the tool "
           "frame. A joint's carried actuator is the next joint's, on this joint's link.</p>\n",
           m->gravity[0], m->gravity[1], m->gravity[2], m->payload.mass);
+  char geo[2048];
+  if (link_geometry(geo, sizeof geo, m)) {
+    fputs("<p class=\"note\">", f);
+    html_text(f, geo);
+    fputs("</p>\n", f);
+  }
 
   fputs("<h2>Utilisation</h2>\n", f);
   if ((*st = plot_overview(R, f)) != TS_OK) return;
@@ -1206,6 +1242,8 @@ static void write_md(rep* R, FILE* f) {
             qm(e4, sizeof e4, ac->max_speed, speed_unit(j)));
     (void)e5;
   }
+  char geo[2048];
+  if (link_geometry(geo, sizeof geo, m)) fprintf(f, "\n%s\n", geo);
   fputs("\n## Utilisation\n\n", f);
   fputs(
       "| joint | peak abs(tau) | at t (s) | from | RMS | max abs(qd) | peak use | RMS use | "

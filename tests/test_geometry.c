@@ -552,6 +552,12 @@ static void readme_design_example(void** state) {
   const char* out = slurp("stdout.txt");
   assert_non_null(strstr(out, "   1         10.75         1.3"));
   assert_non_null(strstr(out, ": 2.5 mm (gears 1.152 mm, tubes 1.348 mm)"));
+  // the report names the tubes
+  assert_int_equal(run("%s report light.yaml t.csv -o rep", TS_CLI), 0);
+  assert_non_null(
+      strstr(slurp("rep/report.md"), "Links: shoulder: aluminium tube 78.65 x 1.5 mm ("));
+  assert_non_null(
+      strstr(slurp("rep/report.html"), "Links: shoulder: aluminium tube 78.65 x 1.5 mm ("));
   // the task held: the tool at the waypoint times is at the task's points
   ts_model* m = NULL;
   ts_traj* tr = NULL;

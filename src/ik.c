@@ -313,6 +313,8 @@ struct ts_task {
   ts_ik_result* resw;   // this solve's (nw)
   ts_ik_ws* ik;
   ts_wp_scratch sc;
+  int free_joints;  // the most joints a Cartesian waypoint of the last solve leaves free
+  int free_at;      // that waypoint (from 0), -1 when none leaves any
 };
 
 void ts_task_destroy(ts_task* t) {
@@ -393,6 +395,45 @@ const double* ts_task_q(const ts_task* t) { return t->q; }
 
 ts_ik_result ts_task_result(const ts_task* t, int i) { return t->res[i]; }
 
+void ts_task_reset(ts_task* t) { t->solved = 0; }
+
+int ts_task_free_joints(const ts_task* t, int* waypoint) {
+  if (waypoint) *waypoint = t->free_at;
+  return t->free_joints;
+}
+
+// the rank of the r x n matrix J (row-major, r <= 6): that of J J' by Cholesky with diagonal
+// pivoting, a pivot below 1e-10 of the largest diagonal counting as zero
+static int jacobian_rank(const double* J, int r, int n) {
+  double G[36];
+  for (int a = 0; a < r; a++) {
+    for (int b = 0; b < r; b++) {
+      double sum = 0;
+      for (int k = 0; k < n; k++) sum += J[a * n + k] * J[b * n + k];
+      G[a * 6 + b] = sum;
+    }
+  }
+  double big = 0;
+  for (int a = 0; a < r; a++) big = fmax(big, G[a * 6 + a]);
+  int rank = 0, used[6] = {0};
+  for (int step = 0; step < r; step++) {
+    int p = -1;
+    for (int a = 0; a < r; a++) {
+      if (!used[a] && (p < 0 || G[a * 6 + a] > G[p * 6 + p])) p = a;
+    }
+    if (!(G[p * 6 + p] > 1e-10 * big)) break;
+    used[p] = 1;
+    rank++;
+    double d = G[p * 6 + p];
+    for (int a = 0; a < r; a++) {
+      for (int b = 0; b < r; b++) {
+        if (!used[a] && !used[b]) G[a * 6 + b] -= G[a * 6 + p] * G[p * 6 + b] / d;
+      }
+    }
+  }
+  return rank;
+}
+
 void ts_task_seed(ts_task* t, const double* q) {
   memcpy(t->q, q, (size_t)t->spec->nw * (size_t)t->spec->ndof * sizeof *t->q);
   t->solved = 1;
@@ -442,6 +483,18 @@ ts_status ts_task_solve(ts_task* t, const ts_model* m, ts_traj** traj, char* err
       return task_fail(s, s->line[i], s->col[i], err, err_sz, msg);
     }
     for (int j = 0; j < nd; j++) qi[j] = qm[t->map[j]];
+  }
+  // the joints a waypoint leaves free: the model's joints less the rank of the Jacobian rows it
+  // asks for (position, and orientation with rpy) at its solution
+  t->free_joints = 0, t->free_at = -1;
+  for (int i = 0; i < s->nw && s->xyz; i++) {
+    if (isnan(s->xyz[(size_t)i * 3])) continue;
+    double qm[TS_MAX_DOF];
+    for (int j = 0; j < nd; j++) qm[t->map[j]] = t->qw[(size_t)i * nd + j];
+    ts_dyn_jacobian(m, t->ik->dyn, t->ik->J, qm);
+    int rows = isnan(s->rpy[(size_t)i * 3]) ? 3 : 6;
+    int f = m->n - jacobian_rank(t->ik->J, rows, m->n);
+    if (f > t->free_joints) t->free_joints = f, t->free_at = i;
   }
   ts_status st = ts_wp_sample(&t->wq, &t->sc, traj, err, err_sz);
   if (st != TS_OK) return st;

@@ -137,6 +137,7 @@ ts_material ts_material_parse(const char* name) {
   for (int i = 0; name && i < TS_MAT_CUSTOM; i++) {
     if (strcmp(name, k_materials[i].name) == 0) return (ts_material)i;
   }
+  if (name && strcmp(name, "aluminum") == 0) return TS_MAT_ALUMINIUM;  // the US spelling
   return TS_MAT_COUNT;
 }
 

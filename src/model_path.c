@@ -335,6 +335,27 @@ ts_status ts_path_parse(ts_path* out, const ts_model* m, const char* path, char*
     out->rule = j->shape == TS_SHAPE_NONE ? k_rule_mass : NULL;
     return TS_OK;
   }
+  // a mounted body's mass or COM: add[k].mass, add[k].com[i]
+  if (strncmp(tail, "add[", 4) == 0) {
+    char* end = NULL;
+    long k = strtol(tail + 4, &end, 10);
+    if (end == tail + 4 || *end != ']' || k < 0 || k >= j->n_add) {
+      return failf(err, err_sz, "path '%s': joint '%s' has %d mounted bod%s (add[0] .. add[%d])",
+                   path, j->name, j->n_add, j->n_add == 1 ? "y" : "ies", j->n_add - 1);
+    }
+    const char* f = end + 1;
+    size_t base = JOFF(add) + (size_t)k * sizeof(ts_inertial);
+    out->kind = TS_PATH_JOINT_FIELD;
+    if (strcmp(f, ".mass") == 0) {
+      out->offset = base + offsetof(ts_inertial, mass);
+      return TS_OK;
+    }
+    if (strncmp(f, ".com[", 5) == 0 && f[5] >= '0' && f[5] <= '2' && f[6] == ']' && !f[7]) {
+      out->offset = base + offsetof(ts_inertial, com) + (size_t)(f[5] - '0') * sizeof(double);
+      return TS_OK;
+    }
+    return failf(err, err_sz, "path '%s': a mounted body's fields are mass and com[0..2]", path);
+  }
   // a numeric field of a drive-train part: PART.FIELD, the part given
   for (int pi = 0; pi < TS_DT_PARTS; pi++) {
     const ts_dt_part* part = &ts_dt_parts[pi];
@@ -389,7 +410,7 @@ ts_status ts_path_parse(ts_path* out, const ts_model* m, const char* path, char*
                                                             : "motor.rotor_inertia");
   }
   return resolve_field(out, m, j, k_joint_fields, COUNT(k_joint_fields), tail,
-                       "length, mass, outer_diameter, wall, gear.FIELD, bearing.FIELD, "
+                       "length, mass, add[k].mass, add[k].com[i], gear.FIELD, bearing.FIELD, "
                        "motor.FIELD, brake.FIELD, drive.FIELD",
                        err, err_sz);
 }

@@ -546,6 +546,7 @@ static int eval_design(ts_opt* o, const double* x, double* fnat, double* G, ts_o
   if (ok && o->task) {
     // the task held: its joint trajectory solved again for this design (an unreachable pose
     // refuses the design)
+    ts_task_reset(o->task);  // solved as `traj --model` solves it: from the spec's seeds
     ok = ts_task_solve(o->task, w, &o->ttraj, err, err_sz) == TS_OK;
     if (ok && o->speed != 1.0) ts_traj_scale_speed(o->ttraj, o->speed);
     if (ok) o->tr = o->ttraj;
@@ -1262,7 +1263,7 @@ ts_status ts_opt_pareto(const ts_model* m, const ts_traj* tr, const ts_waypoints
   st = pareto_run(m, tr, task, speed, &dd, settings, &hi, err, err_sz);
   if (st != TS_OK) return st;
   int n = 0;
-  if (lo.feasible) out[n++] = lo;
+  out[n++] = lo;
   for (int i = 1; i + 1 < points; i++) {
     double eps = lo.mass + (hi.mass - lo.mass) * (double)i / (double)(points - 1);
     if (!(eps > lo.mass * (1 + 1e-12))) break;  // the two ends weigh the same
@@ -1270,20 +1271,20 @@ ts_status ts_opt_pareto(const ts_model* m, const ts_traj* tr, const ts_waypoints
     ts_opt_pareto_point pt;
     st = pareto_run(m, tr, task, speed, &dd, settings, &pt, err, err_sz);
     if (st != TS_OK) return st;
-    if (pt.feasible) out[n++] = pt;
+    out[n++] = pt;
   }
   // (the least utilised design may be the lightest too: then the front is one point)
   // (within 1e-9 relative: the searches' rounding, the IK's seeds)
   const double tol = 1e-9;
-  if (hi.feasible && !(n > 0 && fabs(out[0].mass - hi.mass) <= tol * fabs(hi.mass) &&
-                       fabs(out[0].util - hi.util) <= tol * fabs(hi.util))) {
+  if (!(fabs(out[0].mass - hi.mass) <= tol * fabs(hi.mass) &&
+        fabs(out[0].util - hi.util) <= tol * fabs(hi.util))) {
     out[n++] = hi;
   }
   for (int i = 0; i < n; i++) {
     out[i].dominated = 0;
     double dm = tol * fabs(out[i].mass), du = tol * fabs(out[i].util);
-    for (int k = 0; k < n && !out[i].dominated; k++) {
-      out[i].dominated = k != i && out[k].mass <= out[i].mass + dm &&
+    for (int k = 0; k < n && !out[i].dominated && out[i].feasible; k++) {
+      out[i].dominated = k != i && out[k].feasible && out[k].mass <= out[i].mass + dm &&
                          out[k].util <= out[i].util + du &&
                          (out[k].mass < out[i].mass - dm || out[k].util < out[i].util - du);
     }

@@ -378,6 +378,17 @@ ts_status ts_traj_reader_open(ts_traj_reader** out, FILE* f, const char* fname, 
     }
     if (!skip_line(line)) break;
   }
+  // a waypoint spec (YAML) given where a trajectory belongs: say what to do with it
+  if ((flen > 5 && strcmp(fname + flen - 5, ".yaml") == 0) ||
+      (flen > 4 && strcmp(fname + flen - 4, ".yml") == 0) ||
+      (len >= 7 && memcmp(line, "joints:", 7) == 0)) {
+    set_err(err, err_sz, r->fname, r->line, 1,
+            "this is a waypoint spec (YAML), not a trajectory CSV: write its trajectory first "
+            "(torquesize traj %s --model MODEL -o CSV); optimize and sweep take a spec as it is",
+            fname);
+    ts_traj_reader_close(r);
+    return TS_ERR_INPUT;
+  }
   ts_status st = parse_header(r, m, line, err, err_sz);
   if (st != TS_OK) {
     ts_traj_reader_close(r);

@@ -674,7 +674,8 @@ static void readme_pareto_example(void** state) {
   assert_prints_readme_block(
       slurp("stdout.txt"), readme_block("--pareto mass,utilization --points 4 -o front.csv\n"), 6);
   const char* csv = slurp("front.csv");
-  assert_non_null(strstr(csv, "mass_max,mass,utilization,dominated,shoulder.length,elbow.length,"));
+  assert_non_null(
+      strstr(csv, "mass_max,mass,utilization,feasible,dominated,shoulder.length,elbow.length,"));
   assert_non_null(strstr(csv, "\ninf,1.0669"));
   assert_non_null(strstr(slurp("front.svg"), "<svg"));
   // bad uses
@@ -690,6 +691,42 @@ static void readme_pareto_example(void** state) {
           "--points 2",
           TS_CLI, S, S, S),
       2);
+}
+
+// a mounted body's mass and COM by path; the US spelling of aluminium; a spec where a trajectory
+// belongs
+static void add_paths_and_spellings(void** state) {
+  (void)state;
+  ts_model* m = load_text(
+      "joints:\n"
+      "  - name: a\n"
+      "    type: revolute\n"
+      "    origin: {xyz: [0, 0, 0], rpy: [0, 0, 0]}\n"
+      "    axis: [0, 0, 1]\n"
+      "    link:\n"
+      "      tube: {outer_diameter: 0.05, wall: 0.003, material: aluminum}\n"
+      "      add: [{mass: 1.5, com: [0.8, 0, 0]}]\n"
+      "tool: {xyz: [0.8, 0, 0]}\n");
+  assert_int_equal(m->joints[0].tube.material, TS_MAT_ALUMINIUM);
+  char err[512];
+  double mt = m->joints[0].dv.tube_mass;
+  assert_int_equal(ts_model_set_path(m, "a.add[0].mass", 2.5, err, sizeof err), TS_OK);
+  assert_close(m->joints[0].dv.link.mass, mt + 2.5, 1e-14);
+  assert_int_equal(ts_model_set_path(m, "a.add[0].com[0]", 0.4, err, sizeof err), TS_OK);
+  assert_close(m->joints[0].dv.link.com[0], (mt * 0.4 + 2.5 * 0.4) / (mt + 2.5), 1e-14);
+  ts_path p;
+  assert_int_equal(ts_path_parse(&p, m, "a.add[1].mass", err, sizeof err), TS_ERR_INPUT);
+  assert_non_null(strstr(err, "has 1 mounted body (add[0] .. add[0])"));
+  assert_int_equal(ts_path_parse(&p, m, "a.add[0].inertia[0]", err, sizeof err), TS_ERR_INPUT);
+  ts_model_destroy(m);
+  // check on a waypoint spec
+  assert_int_equal(
+      run("%s check %s/data/planar2r_tube.yaml %s/trajectories/planar2r_tube_task.yaml", TS_CLI,
+          TS_SOURCE_DIR, TS_SOURCE_DIR),
+      2);
+  assert_non_null(strstr(slurp("stderr.txt"),
+                         "error: this is a waypoint spec (YAML), not a "
+                         "trajectory CSV: write its trajectory first"));
 }
 
 static const struct CMUnitTest tests[] = {
@@ -710,6 +747,7 @@ static const struct CMUnitTest tests[] = {
     cmocka_unit_test_setup_teardown(scaling_rules_warn, setup, teardown),
     cmocka_unit_test_setup_teardown(sweep_holds_the_task, setup, teardown),
     cmocka_unit_test_setup_teardown(readme_pareto_example, setup, teardown),
+    cmocka_unit_test_setup_teardown(add_paths_and_spellings, setup, teardown),
 };
 
 TS_TEST_MAIN(tests)

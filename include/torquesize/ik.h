@@ -149,6 +149,20 @@ TS_API ts_status ts_task_solve(ts_task* t, const ts_model* m, ts_traj** traj, ch
 // seeds before any; owned by the task.
 TS_API const double* ts_task_q(const ts_task* t);
 
+// Forget the last solution: the next solve seeds as the first one does (the spec's `seed`, each
+// waypoint from the one before), exactly as `traj --model` solves the spec. The optimiser and the
+// sweep reset before every design, so that a design's trajectory does not depend on the designs
+// solved before it and is the one `traj --model` writes for it (with a task that leaves joints
+// free, see ts_task_free_joints, any other seeding gives another pose).
+TS_API void ts_task_reset(ts_task* t);
+
+// The most joints a Cartesian waypoint of the last solve leaves free (the model's joints less the
+// rank of the Jacobian rows it constrains: position, and orientation where it gives rpy), and
+// that waypoint (from 0; -1 when none leaves any) in *waypoint (may be NULL). Above 0 the task is
+// redundant: the pose the IK finds depends on its seed (a planar 3R arm given tool positions
+// only); give rpy, or joint waypoints, to fix it.
+TS_API int ts_task_free_joints(const ts_task* t, int* waypoint);
+
 // Seed the next solve with the joint waypoints q (nw x ndof, the spec's column order, as
 // ts_task_q gives them), as if a solve had found them. The sweep seeds every point from the base
 // design's solution, so that a row does not depend on the points a thread solved before it.

@@ -261,8 +261,9 @@ typedef struct ts_opt_pareto_point {
 // frequency_min, deflection_max, reach_min) and its algorithm, starts and max_evaluations; d's own
 // objective and mass_max are not used. task (may be NULL) holds a Cartesian task as
 // ts_opt_create_task does (tr is then ignored and may be NULL). out has room for points
-// (3 .. 64) entries, in increasing mass_max, *nout of them filled (a search that finds no
-// feasible design is left out); dominated points are flagged, not dropped.
+// (3 .. 64) entries, in increasing mass_max, *nout of them filled (the two ends as one when they
+// agree): a search that found no feasible design has feasible = 0 (its least violating design);
+// among the feasible, dominated points are flagged, not dropped.
 TS_API ts_status ts_opt_pareto(const ts_model* m, const ts_traj* tr, const ts_waypoints* task,
                                double speed, const ts_design* d, const ts_opt_settings* settings,
                                int points, ts_opt_pareto_point* out, int* nout, char* err,

@@ -9,6 +9,7 @@
 //                        tube (vary its dimensions)
 //   <joint>.outer_diameter  <joint>.wall   a tube link's dimensions (m): mass, COM, inertia and
 //                        bending stiffness follow
+//   <joint>.add[k].mass  <joint>.add[k].com[i]   a mounted body's mass (kg) and COM (m)
 //   payload.mass         the payload's mass; its inertia scales with it (below)
 //   <joint>.dh.a  <joint>.dh.alpha  <joint>.dh.d  <joint>.dh.theta    (dh joints; mdh.* likewise)
 //   <joint>.origin.xyz[k]  <joint>.origin.rpy[k]  <joint>.axis[k]     (origin joints)

@@ -320,8 +320,16 @@ ts_status ts_cli_load_traj_or_task(ts_traj** tr, ts_waypoints** task, const char
     if (w->ndof != m->n || strcmp(w->names[j], m->joints[j].name) != 0) break;
     if (j == m->n - 1) goto names_ok;
   }
-  snprintf(err, err_sz, "%s: error: the spec's joints must be the model's, in the model's order",
-           path);
+  {
+    size_t len = (size_t)snprintf(err, err_sz,
+                                  "%s:%d:%d: error: joints: a design study's task lists the "
+                                  "model's joints in the model's order (",
+                                  path, w->joints_line, w->joints_col);
+    for (int j = 0; j < m->n && len < err_sz; j++) {
+      len += (size_t)snprintf(err + len, err_sz - len, "%s%s", j ? ", " : "", m->joints[j].name);
+    }
+    if (len < err_sz) snprintf(err + len, err_sz - len, ")");
+  }
   ts_waypoints_destroy(w);
   return TS_ERR_INPUT;
 names_ok:
@@ -332,12 +340,32 @@ names_ok:
   }
   ts_task* t = NULL;
   st = ts_task_create(&t, w, m, err, err_sz);
-  if (st == TS_OK) st = ts_task_solve(t, m, tr, err, err_sz);
+  if (st == TS_OK) {
+    st = ts_task_solve(t, m, tr, err, err_sz);
+    if (st == TS_OK) ts_cli_warn_free_joints(t, w);
+  }
   ts_task_destroy(t);
   if (st != TS_OK) {
+    // the start design is the model as given: it must reach the task
+    size_t len = strlen(err);
+    if (st == TS_ERR_INPUT && len + 80 < err_sz) {
+      snprintf(err + len, err_sz - len,
+               " (for the model as given, where the search starts: it must reach the task)");
+    }
     ts_waypoints_destroy(w);
     return st;
   }
   *task = w;
   return TS_OK;
+}
+
+void ts_cli_warn_free_joints(const ts_task* t, const ts_waypoints* spec) {
+  int at = -1, f = ts_task_free_joints(t, &at);
+  if (f <= 0 || at < 0) return;
+  fprintf(stderr,
+          "%s:%d:%d: warning: waypoint %d leaves %d joint%s free (the tool pose it gives fixes "
+          "fewer): the pose found depends on the inverse kinematics' seed; give rpy, or joint "
+          "positions, to fix %s\n",
+          spec->source ? spec->source : "task", spec->line[at], spec->col[at], at + 1, f,
+          f == 1 ? "" : "s", f == 1 ? "it" : "them");
 }

@@ -57,4 +57,8 @@ int ts_cli_load_budget(ts_budget** b, const char* path, const ts_model* m);
 ts_status ts_cli_load_traj_or_task(ts_traj** tr, ts_waypoints** task, const char* path,
                                    const ts_model* m, char* err, size_t err_sz);
 
+// Print a warning (FILE:LINE:COL, at the waypoint) when the last solve of t left joints free:
+// the pose then depends on the IK's seed.
+void ts_cli_warn_free_joints(const ts_task* t, const ts_waypoints* spec);
+
 #endif  // TS_CLI_RUN_H

@@ -298,15 +298,21 @@ static int run_pareto(const ts_model* m, const ts_traj* tr, const ts_waypoints* 
     } else {
       snprintf(b, sizeof b, "%.6g", pts[i].mass_max);
     }
+    if (!pts[i].feasible) {
+      printf("%13s %11s %12s  no feasible design found under this bound\n", b, "-", "-");
+      continue;
+    }
     printf("%13s %11.6g %11.2f%% ", b, pts[i].mass, 100 * pts[i].util);
     for (int k = 0; k < d->nvar; k++) printf(" %s=%.6g", d->var[k].path.text, pts[i].x[k]);
     printf("%s\n", pts[i].dominated ? "  (dominated)" : "");
   }
-  if (n == 0) printf("no search found a feasible design\n");
+  int nfeas = 0;
+  for (int i = 0; i < n; i++) nfeas += pts[i].feasible;
+  if (nfeas == 0) printf("no search found a feasible design\n");
   if (out_path) {
     ts_out out;
     if (ts_out_open(&out, out_path) != 0) return TS_EXIT_INPUT;
-    fprintf(out.f, "mass_max,mass,utilization,dominated");
+    fprintf(out.f, "mass_max,mass,utilization,feasible,dominated");
     for (int k = 0; k < d->nvar; k++) fprintf(out.f, ",%s", d->var[k].path.text);
     fputc('\n', out.f);
     for (int i = 0; i < n; i++) {
@@ -316,7 +322,7 @@ static int run_pareto(const ts_model* m, const ts_traj* tr, const ts_waypoints* 
       ts_fmt_double(b, pts[i].mass);
       fprintf(out.f, "%s,", b);
       ts_fmt_double(b, pts[i].util);
-      fprintf(out.f, "%s,%d", b, pts[i].dominated);
+      fprintf(out.f, "%s,%d,%d", b, pts[i].feasible, pts[i].dominated);
       for (int k = 0; k < d->nvar; k++) {
         ts_fmt_double(b, pts[i].x[k]);
         fprintf(out.f, ",%s", b);
@@ -326,11 +332,11 @@ static int run_pareto(const ts_model* m, const ts_traj* tr, const ts_waypoints* 
     if (ferror(out.f)) return ts_out_fail(&out);
     if (ts_out_commit(&out) != 0) return TS_EXIT_INPUT;
   }
-  if (plot_path && n > 0) {
+  if (plot_path && nfeas > 0) {
     double x[64], y[64];
     int k = 0;
     for (int i = 0; i < n; i++) {
-      if (pts[i].dominated) continue;
+      if (pts[i].dominated || !pts[i].feasible) continue;
       int at = k++;  // in increasing mass
       while (at > 0 && x[at - 1] > pts[i].mass) x[at] = x[at - 1], y[at] = y[at - 1], at--;
       x[at] = pts[i].mass, y[at] = 100 * pts[i].util;
@@ -344,7 +350,7 @@ static int run_pareto(const ts_model* m, const ts_traj* tr, const ts_waypoints* 
       return ts_cli_exit_code(st);
     }
   }
-  return n > 0 ? TS_EXIT_OK : TS_EXIT_LIMIT;
+  return nfeas > 0 ? TS_EXIT_OK : TS_EXIT_LIMIT;
 }
 
 int ts_cmd_optimize(int argc, char** argv) {
@@ -424,6 +430,19 @@ int ts_cmd_optimize(int argc, char** argv) {
     if (d->var[i].path.rule) {
       fprintf(stderr, "%s:%d:%d: warning: %s: %s\n", d->source, d->var[i].line, d->var[i].col,
               d->var[i].path.text, d->var[i].path.rule);
+    }
+  }
+  for (int i = 0; i < d->nvar && !task; i++) {
+    // a joint-space trajectory with a kinematic variable: the tool's path moves with the design
+    const ts_path* p = &d->var[i].path;
+    if (p->kind == TS_PATH_LENGTH || strstr(p->text, ".dh.") || strstr(p->text, ".mdh.") ||
+        strstr(p->text, ".origin.") || strncmp(p->text, "tool.", 5) == 0) {
+      fprintf(stderr,
+              "%s:%d:%d: warning: %s changes the arm's geometry under a joint trajectory, which "
+              "moves the tool's path with every design; to hold the task, give TRAJ as a "
+              "waypoint spec with tool poses (README \"Cartesian waypoints\")\n",
+              d->source, d->var[i].line, d->var[i].col, p->text);
+      break;
     }
   }
   ts_traj_scale_speed(tr, o.speed);  // (a task's trajectory: scaled again after every solve)

@@ -79,6 +79,7 @@ int ts_cmd_traj(int argc, char** argv) {
     }
     st = ts_task_create(&task, w, m, err, sizeof err);
     if (st == TS_OK) st = ts_task_solve(task, m, &tr, err, sizeof err);
+    if (st == TS_OK) ts_cli_warn_free_joints(task, w);
   } else if (st == TS_OK) {
     st = ts_waypoints_generate(w, &tr, err, sizeof err);
   }

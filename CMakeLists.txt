@@ -81,6 +81,7 @@ set(TS_SOURCES
   src/sweep.c
   src/regressor.c
   src/montecarlo.c
+  src/design_eval.c
   src/report_json.c
   src/report.c
   src/plot.c

@@ -4,7 +4,6 @@
 
 #include <errno.h>
 #include <math.h>
-#include <pthread.h>
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdio.h>
@@ -12,6 +11,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "design_eval.h"
 #include "torquesize/regressor.h"
 
 static void set_err(char* err, size_t err_sz, const char* fmt, ...)
@@ -121,18 +121,9 @@ double ts_mc_value(const ts_mc_var* v, uint64_t seed, uint64_t draw, int var) {
 //------------------------------------------------------------------------------------------------
 
 typedef struct worker {
+  ts_de_worker d;  // model copy, metrics, fast path's torques of the draw (ns x n)
   struct ts_mc* s;
-  ts_model* m;           // this thread's model copy
-  ts_dyn_ws* w;          // its dynamics workspace
-  ts_metrics* acc;       // its metrics accumulator (full path)
-  ts_joint_metrics* jm;  // (n)
-  ts_joint_check* jc;    // (n)
-  double* tau;           // fast path: the draw's torques (ns x n)
-  double* dpi;           // fast path: pi_draw - pi_nominal (10 n)
-  size_t first, stride, nrows, row0;
-  size_t refused_index;  // first refused draw of the block (SIZE_MAX: none)
-  char err[512];
-  pthread_t thread;
+  double* dpi;  // fast path: pi_draw - pi_nominal (10 n)
 } worker;
 
 struct ts_mc {
@@ -174,10 +165,8 @@ static int var_is_inertial(const ts_path* p) {
 }
 
 static void worker_free(worker* w) {
-  ts_model_destroy(w->m);
-  ts_dyn_ws_destroy(w->w);
-  ts_metrics_destroy(w->acc);
-  free(w->jm), free(w->jc), free(w->tau), free(w->dpi);
+  ts_de_free(&w->d);
+  free(w->dpi);
 }
 
 void ts_mc_destroy(ts_mc* s) {
@@ -212,18 +201,14 @@ static int fast_setup(ts_mc* s) {
   s->tau_nom = malloc(per * sizeof(double));
   int ok = s->pi0 && s->tau_nom;
   for (int i = 0; ok && i < s->nworkers; i++) {
-    s->workers[i].tau = malloc(per * sizeof(double));
+    s->workers[i].d.tau = malloc(per * sizeof(double));
     s->workers[i].dpi = malloc(nc * sizeof(double));
-    ok = s->workers[i].tau && s->workers[i].dpi;
+    ok = s->workers[i].d.tau && s->workers[i].dpi;
   }
   if (!ok) return -1;
   ts_reg_params(s->pi0, m);
   ts_reg_torques(s->reg, s->tau_nom, s->pi0);
-  for (size_t j = 0; j < (size_t)s->n; j++) {
-    double v = 0;
-    for (size_t k = 0; k < s->tr->ns; k++) v = fmax(v, fabs(s->tr->qd[k * (size_t)s->n + j]));
-    s->max_speed[j] = v;
-  }
+  ts_de_max_speed(s->max_speed, s->tr);
   return 1;
 }
 
@@ -281,17 +266,8 @@ ts_status ts_mc_create(ts_mc** out, const ts_model* m, const ts_traj* tr, const 
   s->refused = malloc(B * sizeof(int));
   int fail = !s->base || !s->workers || !s->values || !s->util || !s->pass || !s->refused;
   for (int i = 0; !fail && i < s->nworkers; i++) {
-    worker* w = &s->workers[i];
-    w->s = s;
-    w->m = ts_model_clone(m);
-    w->w = w->m ? ts_dyn_ws_create(w->m) : NULL;
-    w->acc = w->m ? ts_metrics_create(w->m) : NULL;
-    if (w->acc) ts_metrics_set_ambient(w->acc, ts_budget_ambient(set.budget));
-    w->jm = calloc(n, sizeof *w->jm);
-    w->jc = calloc(n, sizeof *w->jc);
-    fail = !w->m || !w->w || !w->acc || !w->jm || !w->jc;
-    // the record sized once: the draws' sample loops allocate nothing
-    if (!fail && ts_metrics_reserve(w->acc, tr->ns) != TS_OK) fail = 1;
+    s->workers[i].s = s;
+    fail = ts_de_init(&s->workers[i].d, m, set.budget, tr->ns) != 0;
   }
   if (fail || fast_setup(s) < 0) {
     ts_mc_destroy(s);
@@ -301,169 +277,73 @@ ts_status ts_mc_create(ts_mc** out, const ts_model* m, const ts_traj* tr, const 
   return TS_OK;
 }
 
-// the metrics of the torque series w->tau (ns x n) as the sweep's fast path computes them: peak
-// |tau|, RMS by the trapezoid rule over the duration, max |qd| (the trajectory's, the same for
-// every draw) and the worst envelope use; samples outer, joints inner, so the series is read
-// once in order
-static void series_metrics(worker* w) {
-  const ts_model* m = w->m;
-  const ts_mc* s = w->s;
-  const ts_traj* tr = s->tr;
-  size_t n = (size_t)m->n, ns = tr->ns;
-  double pk[TS_MAX_DOF], integral[TS_MAX_DOF], prev[TS_MAX_DOF], env[TS_MAX_DOF];
-  int any_env = 0;
-  for (size_t j = 0; j < n; j++) {
-    pk[j] = integral[j] = 0;
-    env[j] = m->joints[j].act.n_envelope > 0 ? 0 : NAN;
-    any_env |= m->joints[j].act.n_envelope > 0;
-    prev[j] = w->tau[j] * w->tau[j];
-    pk[j] = fabs(w->tau[j]);
-  }
-  for (size_t k = 1; k < ns; k++) {
-    const double* tau = w->tau + k * n;
-    double h = 0.5 * (tr->t[k] - tr->t[k - 1]);
-    for (size_t j = 0; j < n; j++) {
-      double at = fabs(tau[j]), f = tau[j] * tau[j];
-      if (at > pk[j]) pk[j] = at;
-      integral[j] += (prev[j] + f) * h;
-      prev[j] = f;
-    }
-  }
-  if (any_env) {
-    for (size_t k = 0; k < ns; k++) {
-      for (size_t j = 0; j < n; j++) {
-        const ts_actuator* act = &m->joints[j].act;
-        if (act->n_envelope == 0) continue;
-        double u = ts_envelope_use(act, fabs(tr->qd[k * n + j]), fabs(w->tau[k * n + j]));
-        if (u > env[j]) env[j] = u;
-      }
-    }
-  }
-  double T = tr->t[ns - 1] - tr->t[0];
-  for (size_t j = 0; j < n; j++) {
-    memset(&w->jm[j], 0, sizeof w->jm[j]);
-    w->jm[j].peak = pk[j];
-    w->jm[j].rms = sqrt(integral[j] / T);
-    w->jm[j].max_speed = s->max_speed[j];
-    w->jm[j].envelope_util = env[j];
-  }
-}
-
 // evaluate draw `index` into block slot b
-static void eval_draw(worker* w, size_t index, size_t b) {
+static void eval_draw(ts_de_worker* d, size_t index, size_t b) {
+  worker* w = (worker*)d;
   ts_mc* s = w->s;
   size_t n = (size_t)s->n;
   double* v = s->values + b * (size_t)s->nvars;
   double* util = s->util + b * n;
   for (int i = 0; i < s->nvars; i++) v[i] = ts_mc_value(&s->vars[i], s->set.seed, index, i);
-  (void)ts_model_assign(w->m, s->base);
+  (void)ts_model_assign(d->m, s->base);
   char err[512] = "";
   int refused = 0;
   for (int i = 0; i < s->nvars && !refused; i++) {
-    if (ts_path_set(w->m, &s->vars[i].path, v[i]) != TS_OK) {
+    if (ts_path_set(d->m, &s->vars[i].path, v[i]) != TS_OK) {
       snprintf(err, sizeof err, "draw %zu: %s = %.17g is refused", index, s->vars[i].path.text,
                v[i]);
       refused = 1;
     }
   }
   char uerr[400];
-  if (!refused && ts_model_update(w->m, uerr, sizeof uerr) != TS_OK) {
+  if (!refused && ts_model_update(d->m, uerr, sizeof uerr) != TS_OK) {
     snprintf(err, sizeof err, "draw %zu: %s", index, uerr);
     refused = 1;
   }
-  const ts_model* m = w->m;
-  const ts_traj* tr = s->tr;
+  const ts_model* m = d->m;
   if (!refused && s->reg) {
     // tau = tau_nominal + Y (pi - pi_nominal), the columns of unchanged parameters skipped
     ts_reg_params(w->dpi, m);
     for (size_t c = 0; c < TS_REG_BODY * n; c++) w->dpi[c] -= s->pi0[c];
-    ts_reg_torques_delta(s->reg, w->tau, s->tau_nom, w->dpi);
-    series_metrics(w);
-  } else if (!refused) {
-    // as ts_metrics_traj(), without its allocation
-    ts_metrics_reset(w->acc);
-    double tau[TS_MAX_DOF], terms[TS_TERM_COUNT * TS_MAX_DOF], Md[TS_MAX_DOF];
-    for (size_t k = 0; k < tr->ns; k++) {
-      const double *q = tr->q + k * n, *qd = tr->qd + k * n, *qdd = tr->qdd + k * n;
-      const double* wr = tr->wrench ? tr->wrench + 6 * k : NULL;
-      ts_dyn_inverse_ext(m, w->w, s->set.method, tau, terms, q, qd, qdd, wr);
-      ts_dyn_mass_diag(m, w->w, Md, q);
-      ts_metrics_add_ext(w->acc, tr->t[k], q, qd, qdd, tau, terms, Md, wr);
-    }
-    if (ts_metrics_result(w->acc, w->jm, NULL) != TS_OK) {
-      snprintf(err, sizeof err, "draw %zu: the metrics failed (a torque is not finite)", index);
-      refused = 1;
-    }
+    ts_reg_torques_delta(s->reg, d->tau, s->tau_nom, w->dpi);
+    ts_de_metrics_series(d, m, s->tr, s->max_speed);
+  } else if (!refused && ts_de_metrics_full(d, s->set.method, s->tr) != TS_OK) {
+    snprintf(err, sizeof err, "draw %zu: the metrics failed (a torque is not finite)", index);
+    refused = 1;
   }
   int pass = 0;
   if (!refused) {
-    pass = ts_check_limits(m, s->set.budget, s->set.margin, w->jm, w->jc);
-    for (size_t j = 0; j < n; j++) {
-      util[j] = w->jc[j].binding == TS_LIMIT_COUNT ? NAN : w->jc[j].max_util;
-    }
+    pass = ts_de_check(d, m, s->set.budget, s->set.margin, NULL, NULL, util);
   } else {
     for (size_t j = 0; j < n; j++) util[j] = NAN;
-    if (w->refused_index == SIZE_MAX) {
-      w->refused_index = index;
-      snprintf(w->err, sizeof w->err, "%s", err);
-    }
+    ts_de_refuse(d, index, err);
   }
   s->pass[b] = pass;
   s->refused[b] = refused;
 }
 
-static void* worker_main(void* arg) {
-  worker* w = arg;
-  ts_mc* s = w->s;
-  for (size_t b = w->first; b < w->nrows; b += w->stride) {
-    eval_draw(w, s->set.shard_k + (w->row0 + b) * s->set.shard_n, b);
-  }
-  return NULL;
+typedef struct mc_emit {
+  ts_mc* s;
+  ts_mc_row_fn fn;
+  void* ctx;
+} mc_emit;
+
+static int emit_row(void* owner, size_t index, size_t b) {
+  const mc_emit* e = owner;
+  const ts_mc* s = e->s;
+  size_t n = (size_t)s->n;
+  ts_mc_row r = {index, s->values + b * (size_t)s->nvars, s->util + b * n, s->pass[b],
+                 s->refused[b]};
+  return e->fn(e->ctx, &r);
 }
 
 ts_status ts_mc_run(ts_mc* s, ts_mc_row_fn fn, void* ctx, size_t* refused, char* first_err,
                     size_t err_sz) {
   if (!s || !fn) return TS_ERR_USAGE;
-  size_t nref = 0, first_ref = SIZE_MAX, B = s->set.block, n = (size_t)s->n;
-  if (first_err && err_sz) first_err[0] = 0;
-  ts_status st = TS_OK;
-  for (size_t row0 = 0; row0 < s->shard_draws && st == TS_OK; row0 += B) {
-    size_t nrows = s->shard_draws - row0 < B ? s->shard_draws - row0 : B;
-    int T = (size_t)s->nworkers < nrows ? s->nworkers : (int)nrows;
-    for (int i = 0; i < T; i++) {
-      worker* w = &s->workers[i];
-      w->first = (size_t)i;
-      w->stride = (size_t)T;
-      w->nrows = nrows;
-      w->row0 = row0;
-      w->refused_index = SIZE_MAX;
-    }
-    int started = 0;
-    for (int i = 1; i < T; i++, started++) {
-      if (pthread_create(&s->workers[i].thread, NULL, worker_main, &s->workers[i]) != 0) break;
-    }
-    if (started == T - 1) worker_main(&s->workers[0]);
-    for (int i = 1; i <= started; i++) pthread_join(s->workers[i].thread, NULL);
-    if (started != T - 1) return TS_ERR_NOMEM;
-    for (int i = 0; i < T; i++) {
-      const worker* w = &s->workers[i];
-      if (w->refused_index < first_ref) {
-        first_ref = w->refused_index;
-        if (first_err && err_sz) snprintf(first_err, err_sz, "%s", w->err);
-      }
-    }
-    for (size_t b = 0; b < nrows; b++) {
-      ts_mc_row r = {s->set.shard_k + (row0 + b) * s->set.shard_n, s->values + b * (size_t)s->nvars,
-                     s->util + b * n, s->pass[b], s->refused[b]};
-      nref += (size_t)s->refused[b];
-      if (fn(ctx, &r) != 0) {
-        st = TS_ERR_IO;
-        break;
-      }
-    }
-  }
-  if (refused) *refused = nref;
-  return st;
+  mc_emit e = {s, fn, ctx};
+  return ts_de_run(s->workers, sizeof *s->workers, s->nworkers, s->shard_draws, s->set.block,
+                   s->set.shard_k, s->set.shard_n, eval_draw, emit_row, &e, s->refused, refused,
+                   first_err, err_sz);
 }
 
 //------------------------------------------------------------------------------------------------

@@ -2,12 +2,12 @@
 #define _POSIX_C_SOURCE 200809L  // sysconf, pthreads
 #include "torquesize/sweep.h"
 
+#include "design_eval.h"
 #include "torquesize/ik.h"
 
 #include <errno.h>
 #include <math.h>
 #include <stddef.h>
-#include <pthread.h>
 #include <stdarg.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -139,20 +139,11 @@ double ts_sweep_axis_value(const ts_sweep_axis* a, size_t i) {
 //------------------------------------------------------------------------------------------------
 
 typedef struct worker {
+  ts_de_worker d;  // model copy, metrics, fast path's torques of the point (ns x n)
   struct ts_sweep* s;
-  ts_model* m;  // this thread's copy
-  ts_dyn_ws* w;
-  ts_metrics* acc;
   ts_traj* tr;     // scaled copy of the trajectory (speed axis only), else NULL
   ts_task* task;   // the Cartesian task (settings.task), this thread's, else NULL
   ts_traj* ttraj;  // the task solved for the point
-  ts_joint_metrics* jm;
-  ts_joint_check* jc;
-  size_t first;                // block rows first, first + stride, ... < nrows
-  size_t stride, nrows, row0;  // row0: shard-local row of the block's first row
-  size_t refused_index;        // lowest refused point index of this block, SIZE_MAX when none
-  char err[512];               // its message
-  pthread_t thread;
 } worker;
 
 struct ts_sweep {
@@ -171,6 +162,7 @@ struct ts_sweep {
   // the fast path: base torques (ns x n), per-unit torques of each axis (naxes x ns x n), base
   // values x0 (naxes); NULL when not used
   double *tau0, *g, *x0;
+  double max_speed[TS_MAX_DOF];  // fast path: max |qd| per joint over the trajectory
 };
 
 // an axis the torques are affine in: a mass, or a shaped link's density
@@ -237,6 +229,11 @@ static int fast_setup(ts_sweep* s) {
     s->tau0 = s->g = s->x0 = NULL;
     return (c && w) ? 0 : -1;
   }
+  ts_de_max_speed(s->max_speed, s->tr);
+  for (int i = 0; i < s->nworkers; i++) {
+    s->workers[i].d.tau = malloc(per * sizeof(double));
+    if (!s->workers[i].d.tau) return -1;
+  }
   return 1;
 }
 
@@ -248,14 +245,10 @@ ts_sweep_settings ts_sweep_default_settings(void) {
 }
 
 static void worker_free(worker* w) {
-  ts_model_destroy(w->m);
-  ts_dyn_ws_destroy(w->w);
-  ts_metrics_destroy(w->acc);
+  ts_de_free(&w->d);
   ts_traj_destroy(w->tr);
   ts_task_destroy(w->task);
   ts_traj_destroy(w->ttraj);
-  free(w->jm);
-  free(w->jc);
 }
 
 void ts_sweep_destroy(ts_sweep* s) {
@@ -358,17 +351,10 @@ ts_status ts_sweep_create(ts_sweep** out, const ts_model* m, const ts_traj* tr,
   for (int i = 0; !fail && i < s->nworkers; i++) {
     worker* w = &s->workers[i];
     w->s = s;
-    w->m = ts_model_clone(m);
-    w->w = w->m ? ts_dyn_ws_create(w->m) : NULL;
-    w->acc = w->m ? ts_metrics_create(w->m) : NULL;
-    if (w->acc) ts_metrics_set_ambient(w->acc, ts_budget_ambient(s->set.budget));
-    w->jm = calloc(n, sizeof *w->jm);
-    w->jc = calloc(n, sizeof *w->jc);
+    fail = ts_de_init(&w->d, m, s->set.budget, tr->ns) != 0;
     w->tr = nspeed ? ts_traj_create(tr->ndof, tr->ns) : NULL;
     if (w->tr && tr->wrench && ts_traj_alloc_wrench(w->tr) != TS_OK) fail = 1;
-    fail = fail || !w->m || !w->w || !w->acc || !w->jm || !w->jc || (nspeed && !w->tr);
-    // the record sized once: the points' sample loops allocate nothing
-    if (!fail && ts_metrics_reserve(w->acc, tr->ns) != TS_OK) fail = 1;
+    fail = fail || (nspeed && !w->tr);
   }
   if (fail || fast_setup(s) < 0) {
     ts_sweep_destroy(s);
@@ -426,15 +412,14 @@ void ts_sweep_point_values(const ts_sweep* s, size_t index, double* values) {
   }
 }
 
-// evaluate one point into block slot b
 // a point on the fast path: tau = tau0 + sum_i (v_i - x0_i) g_i, then peak, RMS, speed and
 // envelope use as ts_metrics computes them, checked against the base model's limits (masses
 // change no limit); a negative mass is refused as the full path refuses it
 static void eval_point_fast(worker* w, const double* v, size_t index, size_t b) {
+  ts_de_worker* d = &w->d;
   ts_sweep* s = w->s;
   const ts_model* m = s->base;
-  const ts_traj* tr = s->tr;
-  size_t n = (size_t)s->n, ns = tr->ns, per = ns * n;
+  size_t n = (size_t)s->n, per = s->tr->ns * n;
   double *peak = s->peak + b * n, *rms = s->rms + b * n, *util = s->util + b * n;
   int refused = 0;
   for (int i = 0; i < s->naxes; i++) {
@@ -447,44 +432,26 @@ static void eval_point_fast(worker* w, const double* v, size_t index, size_t b) 
     for (size_t j = 0; j < n; j++) peak[j] = rms[j] = util[j] = NAN;
     s->pass[b] = 0;
     s->refused[b] = 1;
-    if (w->refused_index == SIZE_MAX) {
-      w->refused_index = index;
-      snprintf(w->err, sizeof w->err, "point %zu: a mass must be >= 0 (a density > 0)", index);
-    }
+    char err[128];
+    snprintf(err, sizeof err, "point %zu: a mass must be >= 0 (a density > 0)", index);
+    ts_de_refuse(d, index, err);
     return;
   }
   double dx[TS_SWEEP_AXIS_MAX];
   for (int i = 0; i < s->naxes; i++) dx[i] = v[i] - s->x0[i];
-  for (size_t j = 0; j < n; j++) {
-    const ts_actuator* act = &m->joints[j].act;
-    double pk = 0, speed = 0, env = act->n_envelope > 0 ? 0 : NAN, integral = 0, prev = 0;
-    for (size_t k = 0; k < ns; k++) {
-      double tau = s->tau0[k * n + j];
-      for (int i = 0; i < s->naxes; i++) tau += dx[i] * s->g[(size_t)i * per + k * n + j];
-      double at = fabs(tau), av = fabs(tr->qd[k * n + j]);
-      pk = fmax(pk, at);
-      speed = fmax(speed, av);
-      if (act->n_envelope > 0) env = fmax(env, ts_envelope_use(act, av, at));
-      double f = tau * tau;
-      if (k > 0) integral += 0.5 * (prev + f) * (tr->t[k] - tr->t[k - 1]);
-      prev = f;
-    }
-    memset(&w->jm[j], 0, sizeof w->jm[j]);
-    w->jm[j].peak = pk;
-    w->jm[j].rms = sqrt(integral / (tr->t[ns - 1] - tr->t[0]));
-    w->jm[j].max_speed = speed;
-    w->jm[j].envelope_util = env;
-    peak[j] = pk;
-    rms[j] = w->jm[j].rms;
+  for (size_t k = 0; k < per; k++) {
+    double tau = s->tau0[k];
+    for (int i = 0; i < s->naxes; i++) tau += dx[i] * s->g[(size_t)i * per + k];
+    d->tau[k] = tau;
   }
-  s->pass[b] = ts_check_limits(m, s->set.budget, s->set.margin, w->jm, w->jc);
-  for (size_t j = 0; j < n; j++) {
-    util[j] = w->jc[j].binding == TS_LIMIT_COUNT ? NAN : w->jc[j].max_util;
-  }
+  ts_de_metrics_series(d, m, s->tr, s->max_speed);
+  s->pass[b] = ts_de_check(d, m, s->set.budget, s->set.margin, peak, rms, util);
   s->refused[b] = 0;
 }
 
-static void eval_point(worker* w, size_t index, size_t b) {
+// evaluate point `index` into block slot b
+static void eval_point(ts_de_worker* d, size_t index, size_t b) {
+  worker* w = (worker*)d;
   ts_sweep* s = w->s;
   size_t n = (size_t)s->n;
   int na = s->naxes;
@@ -495,7 +462,7 @@ static void eval_point(worker* w, size_t index, size_t b) {
     eval_point_fast(w, v, index, b);
     return;
   }
-  (void)ts_model_assign(w->m, s->base);
+  (void)ts_model_assign(d->m, s->base);
   const ts_traj* tr = s->tr;
   char err[512] = "";
   int refused = 0, speed = -1;
@@ -503,13 +470,13 @@ static void eval_point(worker* w, size_t index, size_t b) {
     const ts_sweep_axis* a = &s->axes[i];
     if (a->is_speed) {
       speed = i;
-    } else if (ts_path_set(w->m, &a->path, v[i]) != TS_OK) {
+    } else if (ts_path_set(d->m, &a->path, v[i]) != TS_OK) {
       snprintf(err, sizeof err, "%s = %.17g is refused", a->path.text, v[i]);
       refused = 1;
     }
   }
   char uerr[400];
-  if (!refused && ts_model_update(w->m, uerr, sizeof uerr) != TS_OK) {
+  if (!refused && ts_model_update(d->m, uerr, sizeof uerr) != TS_OK) {
     snprintf(err, sizeof err, "point %zu: %s", index, uerr);
     refused = 1;
   }
@@ -517,7 +484,7 @@ static void eval_point(worker* w, size_t index, size_t b) {
     // the task held: solved again for this point, seeded from the base design's solution (so
     // that a row does not depend on what this thread solved before)
     ts_task_seed(w->task, s->task_q);
-    if (ts_task_solve(w->task, w->m, &w->ttraj, uerr, sizeof uerr) != TS_OK) {
+    if (ts_task_solve(w->task, d->m, &w->ttraj, uerr, sizeof uerr) != TS_OK) {
       snprintf(err, sizeof err, "point %zu: %s", index, uerr);
       refused = 1;
     } else {
@@ -529,98 +496,43 @@ static void eval_point(worker* w, size_t index, size_t b) {
     tr = w->tr;
   }
   int pass = 0;
-  if (!refused) {
-    // as ts_metrics_traj(), without its allocation
-    const ts_model* m = w->m;
-    ts_metrics_reset(w->acc);
-    double tau[TS_MAX_DOF], terms[TS_TERM_COUNT * TS_MAX_DOF], Md[TS_MAX_DOF];
-    for (size_t k = 0; k < tr->ns; k++) {
-      const double *q = tr->q + k * n, *qd = tr->qd + k * n, *qdd = tr->qdd + k * n;
-      ts_dyn_inverse_ext(m, w->w, s->set.method, tau, terms, q, qd, qdd,
-                         tr->wrench ? tr->wrench + 6 * k : NULL);
-      ts_dyn_mass_diag(m, w->w, Md, q);
-      ts_metrics_add_ext(w->acc, tr->t[k], q, qd, qdd, tau, terms, Md,
-                         tr->wrench ? tr->wrench + 6 * k : NULL);
-    }
-    if (ts_metrics_result(w->acc, w->jm, NULL) != TS_OK) {
-      snprintf(err, sizeof err, "point %zu: the metrics failed", index);
-      refused = 1;
-    } else {
-      pass = ts_check_limits(m, s->set.budget, s->set.margin, w->jm, w->jc);
-      for (size_t j = 0; j < n; j++) {
-        peak[j] = w->jm[j].peak;
-        rms[j] = w->jm[j].rms;
-        util[j] = w->jc[j].binding == TS_LIMIT_COUNT ? NAN : w->jc[j].max_util;
-      }
-    }
+  if (!refused && ts_de_metrics_full(d, s->set.method, tr) != TS_OK) {
+    snprintf(err, sizeof err, "point %zu: the metrics failed", index);
+    refused = 1;
+  } else if (!refused) {
+    pass = ts_de_check(d, d->m, s->set.budget, s->set.margin, peak, rms, util);
   }
   if (refused) {
     for (size_t j = 0; j < n; j++) peak[j] = rms[j] = util[j] = NAN;
     pass = 0;
-    if (w->refused_index == SIZE_MAX) {
-      w->refused_index = index;
-      snprintf(w->err, sizeof w->err, "%s", err);
-    }
+    ts_de_refuse(d, index, err);
   }
   s->pass[b] = pass;
   s->refused[b] = refused;
 }
 
-static void* worker_main(void* arg) {
-  worker* w = arg;
-  ts_sweep* s = w->s;
-  for (size_t b = w->first; b < w->nrows; b += w->stride) {
-    eval_point(w, s->set.shard_k + (w->row0 + b) * s->set.shard_n, b);
-  }
-  return NULL;
+typedef struct sweep_emit {
+  ts_sweep* s;
+  ts_sweep_row_fn fn;
+  void* ctx;
+} sweep_emit;
+
+static int emit_row(void* owner, size_t index, size_t b) {
+  const sweep_emit* e = owner;
+  const ts_sweep* s = e->s;
+  size_t n = (size_t)s->n;
+  ts_sweep_row r = {index,           s->values + b * (size_t)s->naxes,
+                    s->peak + b * n, s->rms + b * n,
+                    s->util + b * n, s->pass[b],
+                    s->refused[b]};
+  return e->fn(e->ctx, &r);
 }
 
 ts_status ts_sweep_run(ts_sweep* s, ts_sweep_row_fn fn, void* ctx, size_t* refused, char* first_err,
                        size_t err_sz) {
   if (!s || !fn) return TS_ERR_USAGE;
-  size_t nref = 0, first_ref = SIZE_MAX, B = s->set.block, n = (size_t)s->n;
-  if (first_err && err_sz) first_err[0] = 0;
-  ts_status st = TS_OK;
-  for (size_t row0 = 0; row0 < s->shard_points && st == TS_OK; row0 += B) {
-    size_t nrows = s->shard_points - row0 < B ? s->shard_points - row0 : B;
-    int T = (size_t)s->nworkers < nrows ? s->nworkers : (int)nrows;
-    for (int i = 0; i < T; i++) {
-      worker* w = &s->workers[i];
-      w->first = (size_t)i;
-      w->stride = (size_t)T;
-      w->nrows = nrows;
-      w->row0 = row0;
-      w->refused_index = SIZE_MAX;
-    }
-    int started = 0;
-    for (int i = 1; i < T; i++, started++) {
-      if (pthread_create(&s->workers[i].thread, NULL, worker_main, &s->workers[i]) != 0) break;
-    }
-    if (started == T - 1) worker_main(&s->workers[0]);
-    for (int i = 1; i <= started; i++) pthread_join(s->workers[i].thread, NULL);
-    if (started != T - 1) return TS_ERR_NOMEM;
-    for (int i = 0; i < T; i++) {
-      const worker* w = &s->workers[i];
-      if (w->refused_index < first_ref) {
-        first_ref = w->refused_index;
-        if (first_err && err_sz) snprintf(first_err, err_sz, "%s", w->err);
-      }
-    }
-    for (size_t b = 0; b < nrows; b++) {
-      ts_sweep_row r = {s->set.shard_k + (row0 + b) * s->set.shard_n,
-                        s->values + b * (size_t)s->naxes,
-                        s->peak + b * n,
-                        s->rms + b * n,
-                        s->util + b * n,
-                        s->pass[b],
-                        s->refused[b]};
-      nref += (size_t)s->refused[b];
-      if (fn(ctx, &r) != 0) {
-        st = TS_ERR_IO;
-        break;
-      }
-    }
-  }
-  if (refused) *refused = nref;
-  return st;
+  sweep_emit e = {s, fn, ctx};
+  return ts_de_run(s->workers, sizeof *s->workers, s->nworkers, s->shard_points, s->set.block,
+                   s->set.shard_k, s->set.shard_n, eval_point, emit_row, &e, s->refused, refused,
+                   first_err, err_sz);
 }

@@ -7,6 +7,7 @@
 #include <math.h>
 #include <signal.h>
 #include <stdarg.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
@@ -216,6 +217,61 @@ int ts_parse_positive(const char* s, double* out) {
   if (end == s || *end != 0 || errno || !isfinite(v) || !(v > 0)) return -1;
   *out = v;
   return 0;
+}
+
+int ts_cli_parse_count(const char* s, unsigned long long lo, unsigned long long hi,
+                       unsigned long long* out) {
+  if (!s || !*s || *s == '-' || *s == '+' || *s == ' ') return -1;
+  char* e;
+  errno = 0;
+  unsigned long long v = strtoull(s, &e, 10);
+  if (e == s || errno == ERANGE || v < lo || v > hi) return -1;
+  *out = v;
+  return (*e == 0) ? 0 : -1;
+}
+
+int ts_cli_parse_shard(const char* s, size_t* k, size_t* n) {
+  const char* slash = strchr(s, '/');
+  char k_s[32];
+  unsigned long long kv = 0, nv = 0;
+  size_t kl = slash ? (size_t)(slash - s) : 0;
+  if (!slash || kl == 0 || kl >= sizeof k_s) return -1;
+  memcpy(k_s, s, kl);
+  k_s[kl] = 0;
+  if (ts_cli_parse_count(k_s, 0, SIZE_MAX, &kv) != 0 ||
+      ts_cli_parse_count(slash + 1, 1, SIZE_MAX, &nv) != 0) {
+    return -1;
+  }
+  *k = (size_t)kv;
+  *n = (size_t)nv;
+  return kv < nv ? 0 : -2;
+}
+
+int ts_cli_take_repeated(int argc, char** argv, const char* opt, const char* form,
+                         const char* usage, const char*** vals, int* nvals, char*** rest,
+                         int* nrest) {
+  const char** v = calloc((size_t)argc + 1, sizeof *v);
+  char** r = calloc((size_t)argc + 1, sizeof *r);
+  if (!v || !r) {
+    free(v), free(r);
+    ts_cli_error("out of memory");
+    return TS_EXIT_INTERNAL;
+  }
+  int nv = 0, nr = 0;
+  for (int i = 0; i < argc; i++) {
+    if (i > 0 && strcmp(argv[i], opt) == 0) {
+      if (i + 1 >= argc || !argv[i + 1][0]) {
+        ts_cli_error("%s needs a value %s\n%s", opt, form, usage);
+        free(v), free(r);
+        return TS_EXIT_INPUT;
+      }
+      v[nv++] = argv[++i];
+    } else {
+      r[nr++] = argv[i];
+    }
+  }
+  *vals = v, *nvals = nv, *rest = r, *nrest = nr;
+  return TS_EXIT_OK;
 }
 
 int ts_cli_name_width(const ts_model* m) {

@@ -58,6 +58,22 @@ int ts_cli_cmp_double(const void* a, const void* b);
 // parse a positive finite number; 0 on success
 int ts_parse_positive(const char* s, double* out);
 
+// a whole decimal number (no sign, no blanks) in [lo, hi] into out; 0 on success
+int ts_cli_parse_count(const char* s, unsigned long long lo, unsigned long long hi,
+                       unsigned long long* out);
+
+// --shard K/N: two whole numbers into k and n; 0 on success, -1 when it is not K/N with
+// N >= 1, -2 when K >= N (k and n are then set)
+int ts_cli_parse_shard(const char* s, size_t* k, size_t* n);
+
+// the values of a repeated option opt (as "--vary") taken out of argv: vals (nvals) in order
+// and the other arguments in rest (nrest, argv[0] first), both allocated (free them) and NULL
+// terminated. TS_EXIT_OK, or TS_EXIT_INPUT after printing "OPT needs a value FORM" and usage
+// when a value is missing or empty, TS_EXIT_INTERNAL when out of memory (nothing to free).
+int ts_cli_take_repeated(int argc, char** argv, const char* opt, const char* form,
+                         const char* usage, const char*** vals, int* nvals, char*** rest,
+                         int* nrest);
+
 // Options several commands share: --speed S, --method le|rne, --margin F, --by mass|price, and
 // how the model is loaded: --tip LINK, --effort-as peak|continuous, --actuators YAML.
 typedef struct ts_cli_common {

@@ -48,18 +48,6 @@ static const char* usage =
     "                        merged in draw order: the same bytes as one unsharded run\n"
     "\n" TS_CLI_MODEL_USAGE;
 
-// a whole decimal number in [lo, hi]; 0 on success
-static int parse_count(const char* s, unsigned long long lo, unsigned long long hi,
-                       unsigned long long* out) {
-  if (!s || !*s || *s == '-' || *s == '+' || *s == ' ') return -1;
-  char* e;
-  errno = 0;
-  unsigned long long v = strtoull(s, &e, 10);
-  if (e == s || errno == ERANGE || v < lo || v > hi) return -1;
-  *out = v;
-  return (*e == 0) ? 0 : -1;
-}
-
 static void put_double(FILE* f, double x) {
   char b[40];
   ts_fmt_double(b, x);
@@ -262,7 +250,7 @@ static int cmd_merge(int argc, char** argv) {
     if (strcmp(argv[i], "-o") == 0 && i + 1 < argc) {
       out_path = argv[++i];
     } else if (strcmp(argv[i], "--worst") == 0 && i + 1 < argc) {
-      if (parse_count(argv[++i], 0, 1000000, &worst) != 0) {
+      if (ts_cli_parse_count(argv[++i], 0, 1000000, &worst) != 0) {
         ts_cli_error("--worst must be a whole number in 0 .. 1000000, not '%s'", argv[i]);
         free(files);
         return TS_EXIT_INPUT;
@@ -323,7 +311,7 @@ static int cmd_merge(int argc, char** argv) {
         int k = split(line, fld, want + 1);
         unsigned long long idx;
         double v[TS_MC_VAR_MAX], u[TS_MAX_DOF];
-        int bad = k != want || parse_count(fld[0], 0, SIZE_MAX, &idx) != 0;
+        int bad = k != want || ts_cli_parse_count(fld[0], 0, SIZE_MAX, &idx) != 0;
         for (int i = 0; !bad && i < N.nv + N.n; i++) {
           char* e;
           double x = strtod(fld[1 + i], &e);
@@ -375,26 +363,13 @@ static int cmd_merge(int argc, char** argv) {
 int ts_cmd_montecarlo(int argc, char** argv) {
   if (argc > 1 && strcmp(argv[1], "--merge") == 0) return cmd_merge(argc, argv);
   // --vary repeats: take those out before the common parser sees the rest
-  const char** vary = calloc((size_t)argc + 1, sizeof *vary);
-  char** rest = calloc((size_t)argc + 1, sizeof *rest);
-  if (!vary || !rest) {
-    free(vary), free(rest);
-    ts_cli_error("out of memory");
-    return TS_EXIT_INTERNAL;
-  }
-  int nvary = 0, nrest = 0;
-  for (int i = 0; i < argc; i++) {
-    if (i > 0 && strcmp(argv[i], "--vary") == 0) {
-      if (i + 1 >= argc || !argv[i + 1][0]) {
-        ts_cli_error("--vary needs a value PATH=normal(MEAN,SD) or PATH=uniform(LO,HI)\n%s", usage);
-        free(vary), free(rest);
-        return TS_EXIT_INPUT;
-      }
-      vary[nvary++] = argv[++i];
-    } else {
-      rest[nrest++] = argv[i];
-    }
-  }
+  const char** vary;
+  char** rest;
+  int nvary, nrest;
+  int rc0 =
+      ts_cli_take_repeated(argc, argv, "--vary", "PATH=normal(MEAN,SD) or PATH=uniform(LO,HI)",
+                           usage, &vary, &nvary, &rest, &nrest);
+  if (rc0 != TS_EXIT_OK) return rc0;
   const char *pos[2] = {NULL, NULL}, *out_path = NULL, *budget_path = NULL;
   const char *threads_s = NULL, *shard_s = NULL, *draws_s = NULL, *seed_s = NULL, *worst_s = NULL;
   int json = 0, full = 0;
@@ -424,36 +399,26 @@ int ts_cmd_montecarlo(int argc, char** argv) {
   set.fast = !full;
   unsigned long long v, worst = 5;
   const char* bad = NULL;
-  if (threads_s && parse_count(threads_s, 1, 4096, &v) == 0)
+  if (threads_s && ts_cli_parse_count(threads_s, 1, 4096, &v) == 0)
     set.threads = (int)v;
   else if (threads_s)
     bad = "--threads must be a whole number in 1 .. 4096";
-  if (draws_s && parse_count(draws_s, 1, 1ull << 40, &v) == 0)
+  if (draws_s && ts_cli_parse_count(draws_s, 1, 1ull << 40, &v) == 0)
     set.draws = (size_t)v;
   else if (draws_s)
     bad = "--draws must be a whole number in 1 .. 2^40";
-  if (seed_s && parse_count(seed_s, 0, UINT64_MAX, &v) == 0)
+  if (seed_s && ts_cli_parse_count(seed_s, 0, UINT64_MAX, &v) == 0)
     set.seed = (uint64_t)v;
   else if (seed_s)
     bad = "--seed must be a whole number in 0 .. 2^64-1";
-  if (worst_s && parse_count(worst_s, 0, 1000000, &v) == 0)
+  if (worst_s && ts_cli_parse_count(worst_s, 0, 1000000, &v) == 0)
     worst = v;
   else if (worst_s)
     bad = "--worst must be a whole number in 0 .. 1000000";
   if (shard_s) {
-    const char* slash = strchr(shard_s, '/');
-    char k_s[32];
-    unsigned long long k = 0, nn = 0;
-    size_t kl = slash ? (size_t)(slash - shard_s) : 0;
-    int b = !slash || kl == 0 || kl >= sizeof k_s;
-    if (!b) {
-      memcpy(k_s, shard_s, kl);
-      k_s[kl] = 0;
-      b = parse_count(k_s, 0, SIZE_MAX, &k) != 0 || parse_count(slash + 1, 1, SIZE_MAX, &nn) != 0;
+    if (ts_cli_parse_shard(shard_s, &set.shard_k, &set.shard_n) != 0) {
+      bad = "--shard must be K/N with whole numbers 0 <= K < N";
     }
-    if (b || k >= nn) bad = "--shard must be K/N with whole numbers 0 <= K < N";
-    set.shard_k = (size_t)k;
-    set.shard_n = (size_t)nn;
   }
   if (bad) {
     free(vary);

@@ -47,18 +47,6 @@ static const char* usage =
     "  --method le|rne               dynamics method (default le)\n"
     "\n" TS_CLI_MODEL_USAGE;
 
-// a whole decimal number in [lo, hi]; 0 on success
-static int parse_count(const char* s, unsigned long long lo, unsigned long long hi,
-                       unsigned long long* out) {
-  if (!s || !*s || *s == '-' || *s == '+' || *s == ' ') return -1;
-  char* e;
-  errno = 0;
-  unsigned long long v = strtoull(s, &e, 10);
-  if (e == s || errno == ERANGE || v < lo || v > hi) return -1;
-  *out = v;
-  return (*e == 0) ? 0 : -1;
-}
-
 typedef struct sweep_writer {
   FILE* f;
   int naxes, n;
@@ -187,26 +175,12 @@ static int write_plot(const char* path, const sweep_writer* W, const ts_sweep_ax
 
 int ts_cmd_sweep(int argc, char** argv) {
   // --vary repeats: take those out before the common parser sees the rest
-  const char** vary = calloc((size_t)argc + 1, sizeof *vary);
-  char** rest = calloc((size_t)argc + 1, sizeof *rest);
-  if (!vary || !rest) {
-    free(vary), free(rest);
-    ts_cli_error("out of memory");
-    return TS_EXIT_INTERNAL;
-  }
-  int nvary = 0, nrest = 0;
-  for (int i = 0; i < argc; i++) {
-    if (i > 0 && strcmp(argv[i], "--vary") == 0) {
-      if (i + 1 >= argc || !argv[i + 1][0]) {
-        ts_cli_error("--vary needs a value PATH=START:STOP:STEP\n%s", usage);
-        free(vary), free(rest);
-        return TS_EXIT_INPUT;
-      }
-      vary[nvary++] = argv[++i];
-    } else {
-      rest[nrest++] = argv[i];
-    }
-  }
+  const char** vary;
+  char** rest;
+  int nvary, nrest;
+  int rc0 = ts_cli_take_repeated(argc, argv, "--vary", "PATH=START:STOP:STEP", usage, &vary, &nvary,
+                                 &rest, &nrest);
+  if (rc0 != TS_EXIT_OK) return rc0;
 
   const char *pos[2] = {NULL, NULL}, *out_path = "-", *budget_path = NULL;
   const char *speed_vary = NULL, *threads_s = NULL, *shard_s = NULL, *plot_path = NULL;
@@ -241,7 +215,7 @@ int ts_cmd_sweep(int argc, char** argv) {
   set.method = o.method;
   unsigned long long v;
   if (threads_s) {
-    if (parse_count(threads_s, 1, 4096, &v) != 0) {
+    if (ts_cli_parse_count(threads_s, 1, 4096, &v) != 0) {
       free(vary);
       ts_cli_error("--threads must be a whole number in 1 .. 4096, not '%s'", threads_s);
       return TS_EXIT_INPUT;
@@ -249,28 +223,17 @@ int ts_cmd_sweep(int argc, char** argv) {
     set.threads = (int)v;
   }
   if (shard_s) {
-    const char* slash = strchr(shard_s, '/');
-    char k_s[32];
-    unsigned long long k, nn;
-    size_t kl = slash ? (size_t)(slash - shard_s) : 0;
-    int bad = !slash || kl == 0 || kl >= sizeof k_s;
-    if (!bad) {
-      memcpy(k_s, shard_s, kl);
-      k_s[kl] = 0;
-      bad = parse_count(k_s, 0, SIZE_MAX, &k) != 0 || parse_count(slash + 1, 1, SIZE_MAX, &nn) != 0;
-    }
-    if (bad) {
+    int bad = ts_cli_parse_shard(shard_s, &set.shard_k, &set.shard_n);
+    if (bad == -1) {
       free(vary);
       ts_cli_error("--shard must be K/N with whole numbers 0 <= K < N, not '%s'", shard_s);
       return TS_EXIT_INPUT;
     }
-    if (k >= nn) {
+    if (bad == -2) {
       free(vary);
       ts_cli_error("--shard %s: K must be below N (K counts from 0)", shard_s);
       return TS_EXIT_INPUT;
     }
-    set.shard_k = (size_t)k;
-    set.shard_n = (size_t)nn;
   }
 
   ts_model* m = NULL;

@@ -1,13 +1,56 @@
 // torquesize (private): one design evaluated over a trajectory, and the block driver (see
 // design_eval.h).
-#define _POSIX_C_SOURCE 200809L  // pthreads
+#define _POSIX_C_SOURCE 200809L  // sysconf, pthreads
 #include "design_eval.h"
 
 #include <math.h>
+#include <stdarg.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
+
+static void set_err(char* err, size_t err_sz, const char* fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+static void set_err(char* err, size_t err_sz, const char* fmt, ...) {
+  if (!err || !err_sz) return;
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(err, err_sz, fmt, ap);
+  va_end(ap);
+}
+
+//------------------------------------------------------------------------------------------------
+// Settings
+//------------------------------------------------------------------------------------------------
+
+ts_status ts_de_check_setup(const ts_model* m, const ts_traj* tr, size_t shard_k, size_t shard_n,
+                            double margin, char* err, size_t err_sz) {
+  if (tr->ndof != m->n || tr->ns < 2) {
+    set_err(err, err_sz, "the trajectory needs %d joints and at least 2 samples", m->n);
+    return TS_ERR_USAGE;
+  }
+  if (shard_n < 1 || shard_k >= shard_n) {
+    set_err(err, err_sz, "shard %zu/%zu: K must be in 0 .. N-1", shard_k, shard_n);
+    return TS_ERR_USAGE;
+  }
+  if (!(margin < 1.0)) {
+    set_err(err, err_sz, "the margin must be below 1");
+    return TS_ERR_USAGE;
+  }
+  return TS_OK;
+}
+
+int ts_de_threads(int threads) {
+  if (threads > 0) return threads;
+  long nc = sysconf(_SC_NPROCESSORS_ONLN);
+  return nc > 0 ? (int)(nc > 1024 ? 1024 : nc) : 1;
+}
+
+int ts_de_same_path(const ts_path* a, const ts_path* b) {
+  return a->kind == b->kind && a->joint == b->joint && a->offset == b->offset;
+}
 
 //------------------------------------------------------------------------------------------------
 // One thread's evaluator

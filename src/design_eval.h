@@ -13,9 +13,25 @@
 
 #include "torquesize/dynamics.h"
 #include "torquesize/model.h"
+#include "torquesize/path.h"
 #include "torquesize/sizing.h"
 #include "torquesize/status.h"
 #include "torquesize/trajectory.h"
+
+//------------------------------------------------------------------------------------------------
+// Settings
+//------------------------------------------------------------------------------------------------
+
+// what a sweep and a study check alike: tr has m's joints and at least 2 samples, 0 <= K < N
+// for shard K/N, margin < 1. TS_OK, else TS_ERR_USAGE with the message in err (may be NULL).
+ts_status ts_de_check_setup(const ts_model* m, const ts_traj* tr, size_t shard_k, size_t shard_n,
+                            double margin, char* err, size_t err_sz);
+
+// worker threads: threads when > 0, else every core online (1 .. 1024)
+int ts_de_threads(int threads);
+
+// 1 when a and b name the same model value
+int ts_de_same_path(const ts_path* a, const ts_path* b);
 
 //------------------------------------------------------------------------------------------------
 // One thread's evaluator

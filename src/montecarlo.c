@@ -1,5 +1,4 @@
 // torquesize: Monte Carlo design studies (see montecarlo.h).
-#define _POSIX_C_SOURCE 200809L  // sysconf, pthreads
 #include "torquesize/montecarlo.h"
 
 #include <errno.h>
@@ -9,7 +8,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
 
 #include "design_eval.h"
 #include "torquesize/regressor.h"
@@ -222,32 +220,19 @@ ts_status ts_mc_create(ts_mc** out, const ts_model* m, const ts_traj* tr, const 
     set_err(err, err_sz, "a study needs 1 to %d variables, not %d", TS_MC_VAR_MAX, nvars);
     return TS_ERR_USAGE;
   }
-  if (tr->ndof != m->n || tr->ns < 2) {
-    set_err(err, err_sz, "the trajectory needs %d joints and at least 2 samples", m->n);
-    return TS_ERR_USAGE;
-  }
-  if (set.shard_n < 1 || set.shard_k >= set.shard_n) {
-    set_err(err, err_sz, "shard %zu/%zu: K must be in 0 .. N-1", set.shard_k, set.shard_n);
-    return TS_ERR_USAGE;
-  }
-  if (!(set.margin < 1.0)) {
-    set_err(err, err_sz, "the margin must be below 1");
-    return TS_ERR_USAGE;
-  }
+  ts_status st0 = ts_de_check_setup(m, tr, set.shard_k, set.shard_n, set.margin, err, err_sz);
+  if (st0 != TS_OK) return st0;
   for (int i = 0; i < nvars; i++) {
     for (int j = 0; j < i; j++) {
       const ts_path *a = &vars[j].path, *b = &vars[i].path;
-      if (a->kind == b->kind && a->joint == b->joint && a->offset == b->offset) {
+      if (ts_de_same_path(a, b)) {
         set_err(err, err_sz, "%s is varied twice", b->text);
         return TS_ERR_USAGE;
       }
     }
   }
   if (set.block == 0) set.block = 256;
-  if (set.threads <= 0) {
-    long nc = sysconf(_SC_NPROCESSORS_ONLN);
-    set.threads = nc > 0 ? (int)(nc > 1024 ? 1024 : nc) : 1;
-  }
+  set.threads = ts_de_threads(set.threads);
   ts_mc* s = calloc(1, sizeof *s);
   if (!s) return TS_ERR_NOMEM;
   s->tr = tr;

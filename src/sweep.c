@@ -1,5 +1,4 @@
 // torquesize: what-if sweeps over a grid of model values and speed factors (see sweep.h).
-#define _POSIX_C_SOURCE 200809L  // sysconf, pthreads
 #include "torquesize/sweep.h"
 
 #include "design_eval.h"
@@ -13,7 +12,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
 
 #define SWEEP_TOL 1e-9  // of a step: a value this close to STOP is STOP
 #define SWEEP_COUNT_MAX (1ull << 40)
@@ -272,23 +270,10 @@ ts_status ts_sweep_create(ts_sweep** out, const ts_model* m, const ts_traj* tr,
     set_err(err, err_sz, "a sweep needs 1 to %d axes, not %d", TS_SWEEP_AXIS_MAX, naxes);
     return TS_ERR_USAGE;
   }
-  if (tr->ndof != m->n || tr->ns < 2) {
-    set_err(err, err_sz, "the trajectory needs %d joints and at least 2 samples", m->n);
-    return TS_ERR_USAGE;
-  }
-  if (set.shard_n < 1 || set.shard_k >= set.shard_n) {
-    set_err(err, err_sz, "shard %zu/%zu: K must be in 0 .. N-1", set.shard_k, set.shard_n);
-    return TS_ERR_USAGE;
-  }
-  if (!(set.margin < 1.0)) {
-    set_err(err, err_sz, "the margin must be below 1");
-    return TS_ERR_USAGE;
-  }
+  ts_status st0 = ts_de_check_setup(m, tr, set.shard_k, set.shard_n, set.margin, err, err_sz);
+  if (st0 != TS_OK) return st0;
   if (set.block == 0) set.block = 256;
-  if (set.threads <= 0) {
-    long nc = sysconf(_SC_NPROCESSORS_ONLN);
-    set.threads = nc > 0 ? (int)(nc > 1024 ? 1024 : nc) : 1;
-  }
+  set.threads = ts_de_threads(set.threads);
   ts_sweep* s = calloc(1, sizeof *s);
   if (!s) return TS_ERR_NOMEM;
   s->tr = tr;
@@ -308,7 +293,7 @@ ts_status ts_sweep_create(ts_sweep** out, const ts_model* m, const ts_traj* tr,
     }
     for (int j = 0; j < k; j++) {
       const ts_path *a = &s->axes[j].path, *b = &axes[i].path;
-      if (a->kind == b->kind && a->joint == b->joint && a->offset == b->offset) {
+      if (ts_de_same_path(a, b)) {
         set_err(err, err_sz, "%s is varied twice", b->text);
         ts_sweep_destroy(s);
         return TS_ERR_USAGE;

@@ -68,6 +68,7 @@ set(TS_SOURCES
   src/stop.c
   src/worst.c
   src/reach.c
+  src/search_util.c
   src/budget.c
   src/csv_util.c
   src/catalog.c

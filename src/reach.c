@@ -2,11 +2,11 @@
 #include "torquesize/reach.h"
 
 #include <math.h>
-#include <nlopt.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "search_util.h"
 #include "torquesize/dynamics.h"
 #include "torquesize/worst.h"
 
@@ -58,11 +58,7 @@ ts_status ts_reach_ws_create(ts_reach_ws** out, const ts_model* m, const ts_reac
   if (!W) return TS_ERR_NOMEM;
   W->n = m->n;
   W->s = st;
-  for (unsigned p = 2, c = 0; c < TS_MAX_DOF; p++) {
-    int prime = 1;
-    for (unsigned d = 2; d * d <= p; d++) prime &= p % d != 0;
-    if (prime) W->primes[c++] = p;
-  }
+  ts_search_primes(W->primes, TS_MAX_DOF);
   size_t ng = (size_t)st.grid_2d * (size_t)st.grid_2d;
   if (ng < (size_t)st.grid_1d) ng = (size_t)st.grid_1d;
   W->w = ts_dyn_ws_create(m);
@@ -142,15 +138,6 @@ static double nl_objective(unsigned nx, const double* x, double* grad, void* ctx
   return eval_x(ctx, x);
 }
 
-static double halton(unsigned k, unsigned base) {
-  double f = 1, r = 0;
-  for (; k > 0; k /= base) {
-    f /= base;
-    r += f * (double)(k % base);
-  }
-  return r;
-}
-
 // Fill W->var with the joints (after the first) r depends on: at 4 Halton poses over the box,
 // each joint is moved to 3 other values; a change above rounding marks it.
 static void find_vars(ts_reach_ws* W) {
@@ -162,7 +149,7 @@ static void find_vars(ts_reach_ws* W) {
   for (unsigned p = 1; p <= 4; p++) {
     for (int c = 0; c < W->nv; c++) {
       int k = W->var[c];
-      x[c] = W->lo[k] + (W->hi[k] - W->lo[k]) * halton(p, W->primes[c]);
+      x[c] = W->lo[k] + (W->hi[k] - W->lo[k]) * ts_search_halton(p, W->primes[c]);
     }
     set_vars(W, x);
     double f0 = eval_pose(W);
@@ -194,80 +181,26 @@ static void find_vars(ts_reach_ws* W) {
 // Searches
 //------------------------------------------------------------------------------------------------
 
-// offer a start point for a polish: the best W->s.starts kept, at most one within 5 % of the box
-// (in each variable) of another
-static void offer(ts_reach_ws* W, double f, const double* x) {
-  int nv = W->nv, K = W->s.starts;
-  for (int c = 0; c < W->ncand; c++) {
-    double d = 0;
-    for (int k = 0; k < nv; k++) {
-      d = fmax(d, fabs(x[k] - W->cand_x[c * TS_MAX_DOF + k]) / (W->vhi[k] - W->vlo[k]));
-    }
-    if (d < 0.05) {
-      if (f <= W->cand_f[c]) return;
-      // the better point replaces its neighbour
-      for (int e = c; e + 1 < W->ncand; e++) {
-        W->cand_f[e] = W->cand_f[e + 1];
-        memcpy(&W->cand_x[e * TS_MAX_DOF], &W->cand_x[(e + 1) * TS_MAX_DOF],
-               TS_MAX_DOF * sizeof(double));
-      }
-      W->ncand--;
-      c--;
-    }
-  }
-  // insert in decreasing order
-  int at = W->ncand;
-  while (at > 0 && W->cand_f[at - 1] < f) at--;
-  if (at >= K) return;
-  int last = W->ncand < K ? W->ncand : K - 1;
-  for (int e = last; e > at; e--) {
-    W->cand_f[e] = W->cand_f[e - 1];
-    memcpy(&W->cand_x[e * TS_MAX_DOF], &W->cand_x[(e - 1) * TS_MAX_DOF],
-           TS_MAX_DOF * sizeof(double));
-  }
-  W->cand_f[at] = f;
-  memcpy(&W->cand_x[at * TS_MAX_DOF], x, (size_t)nv * sizeof *x);
-  if (W->ncand < K) W->ncand++;
-}
-
-// one NLopt run of alg from x (nv) within the bounds
-static ts_status run_nlopt(ts_reach_ws* W, nlopt_algorithm alg, double* x, int maxeval) {
-  unsigned nv = (unsigned)W->nv;
-  nlopt_opt opt = nlopt_create(alg, nv);
-  if (!opt) return TS_ERR_NOMEM;
-  double step[TS_MAX_DOF];
-  for (int k = 0; k < W->nv; k++) {
-    step[k] = 0.05 * (W->vhi[k] - W->vlo[k]);
-    x[k] = fmin(fmax(x[k], W->vlo[k]), W->vhi[k]);
-  }
-  int ok = nlopt_set_lower_bounds(opt, W->vlo) > 0 && nlopt_set_upper_bounds(opt, W->vhi) > 0 &&
-           nlopt_set_max_objective(opt, nl_objective, W) > 0 && nlopt_set_maxeval(opt, maxeval) > 0;
-  if (ok && alg != NLOPT_GN_DIRECT_L) {
-    ok = nlopt_set_xtol_abs1(opt, W->s.xtol) > 0 && nlopt_set_initial_step(opt, step) > 0;
-  }
-  if (!ok) {
-    nlopt_destroy(opt);
-    return TS_ERR_INTERNAL;
-  }
-  nlopt_srand(W->s.seed);
-  double f;
-  nlopt_result r = nlopt_optimize(opt, x, &f);
-  nlopt_destroy(opt);
-  if (r == NLOPT_OUT_OF_MEMORY) return TS_ERR_NOMEM;
-  if (r == NLOPT_INVALID_ARGS) return TS_ERR_INTERNAL;
-  return TS_OK;
-}
-
-// a local polish from every start point kept
-static ts_status polish(ts_reach_ws* W) {
-  nlopt_algorithm alg = W->nv == 1 ? NLOPT_LN_COBYLA : NLOPT_LN_BOBYQA;
-  double x[TS_MAX_DOF];
-  for (int c = 0; c < W->ncand; c++) {
-    memcpy(x, &W->cand_x[c * TS_MAX_DOF], (size_t)W->nv * sizeof *x);
-    ts_status st = run_nlopt(W, alg, x, W->s.polish_evaluations);
-    if (st != TS_OK) return st;
-  }
-  return TS_OK;
+// the search under way as search_util sees it
+static ts_search search_of(ts_reach_ws* W) {
+  ts_search S = {W->nv,
+                 W->vlo,
+                 W->vhi,
+                 W->primes,
+                 W->grid_f,
+                 W->cand_f,
+                 W->cand_x,
+                 &W->ncand,
+                 TS_MAX_DOF,
+                 W->s.starts,
+                 W->s.polish_evaluations,
+                 W->s.xtol,
+                 W->s.seed,
+                 nl_objective,
+                 W,
+                 &W->best_f,
+                 W->best_x};
+  return S;
 }
 
 // one angle t: p is affine in (cos t, sin t), so r^2 = c + a1 cos t + b1 sin t + a2 cos 2t +
@@ -318,60 +251,6 @@ static int closed_form(ts_reach_ws* W) {
     ta = tb, da = db;
   }
   return 0;
-}
-
-// a dense grid over one or two variables, then polishes from its best local maxima
-static ts_status grid(ts_reach_ws* W) {
-  int nv = W->nv, N = nv == 1 ? W->s.grid_1d : W->s.grid_2d, NB = nv == 2 ? N : 1;
-  double x[2];
-  for (int a = 0; a < N; a++) {
-    for (int b = 0; b < NB; b++) {
-      x[0] = W->vlo[0] + (W->vhi[0] - W->vlo[0]) * a / (N - 1);
-      if (nv == 2) x[1] = W->vlo[1] + (W->vhi[1] - W->vlo[1]) * b / (N - 1);
-      W->grid_f[a * NB + b] = eval_x(W, x);
-    }
-  }
-  // local maxima of the grid (no neighbour larger)
-  for (int a = 0; a < N; a++) {
-    for (int b = 0; b < NB; b++) {
-      double f = W->grid_f[a * NB + b];
-      int peak = 1;
-      for (int da = -1; da <= 1 && peak; da++) {
-        for (int db = (nv == 2 ? -1 : 0); db <= (nv == 2 ? 1 : 0) && peak; db++) {
-          int aa = a + da, bb = b + db;
-          if ((da || db) && aa >= 0 && aa < N && bb >= 0 && bb < NB) {
-            peak = W->grid_f[aa * NB + bb] <= f;
-          }
-        }
-      }
-      if (!peak) continue;
-      x[0] = W->vlo[0] + (W->vhi[0] - W->vlo[0]) * a / (N - 1);
-      if (nv == 2) x[1] = W->vlo[1] + (W->vhi[1] - W->vlo[1]) * b / (N - 1);
-      offer(W, f, x);
-    }
-  }
-  return polish(W);
-}
-
-// three or more variables: DIRECT-L and a Halton sample, then polishes
-static ts_status global(ts_reach_ws* W) {
-  int nv = W->nv;
-  double x[TS_MAX_DOF];
-  for (int p = 1; p <= W->s.samples; p++) {
-    for (int k = 0; k < nv; k++) {
-      x[k] = W->vlo[k] + (W->vhi[k] - W->vlo[k]) * halton((unsigned)p, W->primes[k]);
-    }
-    offer(W, eval_x(W, x), x);
-  }
-  for (int k = 0; k < nv; k++) x[k] = 0.5 * (W->vlo[k] + W->vhi[k]);
-  ts_status st = run_nlopt(W, NLOPT_GN_DIRECT_L, x, W->s.max_evaluations);
-  if (st != TS_OK) return st;
-  // the best point so far (DIRECT's or the sample's) is always polished
-  if (W->ncand == W->s.starts) W->ncand--;  // in place of the sample's last
-  W->cand_f[W->ncand] = W->best_f;
-  memcpy(&W->cand_x[W->ncand * TS_MAX_DOF], W->best_x, (size_t)nv * sizeof *x);
-  W->ncand++;
-  return polish(W);
 }
 
 // the bound of reach.h: o_i the origins of the joint frames F_i = F_(i-1) X_i Jz(q_i) at q
@@ -483,7 +362,9 @@ ts_status ts_reach_track(const ts_model* m, ts_reach_ws* W, const double* q_star
   }
   if (W->nv > 0) {
     (void)eval_x(W, x);  // the start itself: the result is never below it
-    st = run_nlopt(W, W->nv == 1 ? NLOPT_LN_COBYLA : NLOPT_LN_BOBYQA, x, W->s.polish_evaluations);
+    ts_search S = search_of(W);
+    st = ts_search_nlopt(&S, W->nv == 1 ? NLOPT_LN_COBYLA : NLOPT_LN_BOBYQA, x,
+                         W->s.polish_evaluations);
     if (st != TS_OK) return st;
     set_vars(W, W->best_x);
   }
@@ -513,10 +394,12 @@ ts_status ts_reach(const ts_model* m, ts_reach_ws* W, ts_reach_result* out, char
     method = TS_REACH_CLOSED_FORM;
   } else if (W->nv <= 2) {
     method = TS_REACH_GRID;
-    st = grid(W);
+    ts_search S = search_of(W);
+    st = ts_search_grid(&S, W->nv == 1 ? W->s.grid_1d : W->s.grid_2d);
   } else {
     method = TS_REACH_GLOBAL;
-    st = global(W);
+    ts_search S = search_of(W);
+    st = ts_search_global(&S, W->s.samples, W->s.max_evaluations);
   }
   if (st != TS_OK) return st;
   // the best point, evaluated once more

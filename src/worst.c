@@ -2,11 +2,11 @@
 #include "torquesize/worst.h"
 
 #include <math.h>
-#include <nlopt.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "search_util.h"
 #include "torquesize/dynamics.h"
 
 static const double PI = 3.14159265358979323846;
@@ -124,11 +124,7 @@ ts_status ts_worst_create(ts_worst** out, const ts_model* m, const ts_worst_sett
     W->lo[k] = r[0], W->hi[k] = r[1];
     W->q0[k] = r[0] <= 0 && 0 <= r[1] ? 0.0 : 0.5 * (r[0] + r[1]);
   }
-  for (unsigned p = 2, c = 0; c < VAR_MAX; p++) {
-    int prime = 1;
-    for (unsigned d = 2; d * d <= p; d++) prime &= p % d != 0;
-    if (prime) W->primes[c++] = p;
-  }
+  ts_search_primes(W->primes, VAR_MAX);
   size_t ng = (size_t)st.grid_2d * (size_t)st.grid_2d;
   if (ng < (size_t)st.grid_1d) ng = (size_t)st.grid_1d;
   W->w = ts_dyn_ws_create(m);
@@ -230,15 +226,6 @@ static double nl_objective(unsigned nx, const double* x, double* grad, void* ctx
   return eval_x(ctx, x);
 }
 
-static double halton(unsigned k, unsigned base) {
-  double f = 1, r = 0;
-  for (; k > 0; k /= base) {
-    f /= base;
-    r += f * (double)(k % base);
-  }
-  return r;
-}
-
 //------------------------------------------------------------------------------------------------
 // Which variables matter
 //------------------------------------------------------------------------------------------------
@@ -278,7 +265,7 @@ static void find_vars(ts_worst* W) {
   for (int c = 0; c < nc; c++) var_bounds(W, cand[c], &lo[c], &hi[c]), dep[c] = 0;
   static const double moves[3] = {0.17, 0.5, 0.83};
   for (unsigned p = 1; p <= 4; p++) {
-    for (int c = 0; c < nc; c++) x[c] = lo[c] + (hi[c] - lo[c]) * halton(p, W->primes[c]);
+    for (int c = 0; c < nc; c++) x[c] = lo[c] + (hi[c] - lo[c]) * ts_search_halton(p, W->primes[c]);
     set_vars(W, x);
     double f0 = eval_state(W);
     for (int c = 0; c < nc; c++) {
@@ -308,78 +295,26 @@ static void find_vars(ts_worst* W) {
 // Searches
 //------------------------------------------------------------------------------------------------
 
-// offer a start point for a polish: the best W->s.starts kept, at most one within 5 % of the box
-// (in each variable) of another
-static void offer(ts_worst* W, double f, const double* x) {
-  int nv = W->nv, K = W->s.starts;
-  for (int c = 0; c < W->ncand; c++) {
-    double d = 0;
-    for (int k = 0; k < nv; k++) {
-      d = fmax(d, fabs(x[k] - W->cand_x[c * VAR_MAX + k]) / (W->vhi[k] - W->vlo[k]));
-    }
-    if (d < 0.05) {
-      if (f <= W->cand_f[c]) return;
-      // the better point replaces its neighbour
-      for (int e = c; e + 1 < W->ncand; e++) {
-        W->cand_f[e] = W->cand_f[e + 1];
-        memcpy(&W->cand_x[e * VAR_MAX], &W->cand_x[(e + 1) * VAR_MAX], VAR_MAX * sizeof(double));
-      }
-      W->ncand--;
-      c--;
-    }
-  }
-  // insert in decreasing order
-  int at = W->ncand;
-  while (at > 0 && W->cand_f[at - 1] < f) at--;
-  if (at >= K) return;
-  int last = W->ncand < K ? W->ncand : K - 1;
-  for (int e = last; e > at; e--) {
-    W->cand_f[e] = W->cand_f[e - 1];
-    memcpy(&W->cand_x[e * VAR_MAX], &W->cand_x[(e - 1) * VAR_MAX], VAR_MAX * sizeof(double));
-  }
-  W->cand_f[at] = f;
-  memcpy(&W->cand_x[at * VAR_MAX], x, (size_t)nv * sizeof *x);
-  if (W->ncand < K) W->ncand++;
-}
-
-// one NLopt run of alg from x (nv) within the bounds
-static ts_status run_nlopt(ts_worst* W, nlopt_algorithm alg, double* x, int maxeval) {
-  unsigned nv = (unsigned)W->nv;
-  nlopt_opt opt = nlopt_create(alg, nv);
-  if (!opt) return TS_ERR_NOMEM;
-  double step[VAR_MAX];
-  for (int k = 0; k < W->nv; k++) {
-    step[k] = 0.05 * (W->vhi[k] - W->vlo[k]);
-    x[k] = fmin(fmax(x[k], W->vlo[k]), W->vhi[k]);
-  }
-  int ok = nlopt_set_lower_bounds(opt, W->vlo) > 0 && nlopt_set_upper_bounds(opt, W->vhi) > 0 &&
-           nlopt_set_max_objective(opt, nl_objective, W) > 0 && nlopt_set_maxeval(opt, maxeval) > 0;
-  if (ok && alg != NLOPT_GN_DIRECT_L) {
-    ok = nlopt_set_xtol_abs1(opt, W->s.xtol) > 0 && nlopt_set_initial_step(opt, step) > 0;
-  }
-  if (!ok) {
-    nlopt_destroy(opt);
-    return TS_ERR_INTERNAL;
-  }
-  nlopt_srand(W->s.seed);
-  double f;
-  nlopt_result r = nlopt_optimize(opt, x, &f);
-  nlopt_destroy(opt);
-  if (r == NLOPT_OUT_OF_MEMORY) return TS_ERR_NOMEM;
-  if (r == NLOPT_INVALID_ARGS) return TS_ERR_INTERNAL;
-  return TS_OK;
-}
-
-// a local polish from every start point kept
-static ts_status polish(ts_worst* W) {
-  nlopt_algorithm alg = W->nv == 1 ? NLOPT_LN_COBYLA : NLOPT_LN_BOBYQA;
-  double x[VAR_MAX];
-  for (int c = 0; c < W->ncand; c++) {
-    memcpy(x, &W->cand_x[c * VAR_MAX], (size_t)W->nv * sizeof *x);
-    ts_status st = run_nlopt(W, alg, x, W->s.polish_evaluations);
-    if (st != TS_OK) return st;
-  }
-  return TS_OK;
+// the search under way as search_util sees it
+static ts_search search_of(ts_worst* W) {
+  ts_search S = {W->nv,
+                 W->vlo,
+                 W->vhi,
+                 W->primes,
+                 W->grid_f,
+                 W->cand_f,
+                 W->cand_x,
+                 &W->ncand,
+                 VAR_MAX,
+                 W->s.starts,
+                 W->s.polish_evaluations,
+                 W->s.xtol,
+                 W->s.seed,
+                 nl_objective,
+                 W,
+                 &W->best_f,
+                 W->best_x};
+  return S;
 }
 
 // one angle: h(q) = H(q) - spring = a cos q + b sin q + c; the largest |H| is at a range end or
@@ -422,63 +357,6 @@ static int closed_form(ts_worst* W) {
   return 0;
 }
 
-// a dense grid over one or two variables, then polishes from its best local maxima
-static ts_status grid(ts_worst* W) {
-  int nv = W->nv, N = nv == 1 ? W->s.grid_1d : W->s.grid_2d;
-  double x[2];
-  for (int a = 0; a < N; a++) {
-    for (int b = 0; b < (nv == 2 ? N : 1); b++) {
-      x[0] = W->vlo[0] + (W->vhi[0] - W->vlo[0]) * a / (N - 1);
-      if (nv == 2) x[1] = W->vlo[1] + (W->vhi[1] - W->vlo[1]) * b / (N - 1);
-      W->grid_f[a * (nv == 2 ? N : 1) + b] = eval_x(W, x);
-    }
-  }
-  // local maxima of the grid (no neighbour larger)
-  int NB = nv == 2 ? N : 1;
-  for (int a = 0; a < N; a++) {
-    for (int b = 0; b < NB; b++) {
-      double f = W->grid_f[a * NB + b];
-      int peak = 1;
-      for (int da = -1; da <= 1 && peak; da++) {
-        for (int db = (nv == 2 ? -1 : 0); db <= (nv == 2 ? 1 : 0) && peak; db++) {
-          int aa = a + da, bb = b + db;
-          if ((da || db) && aa >= 0 && aa < N && bb >= 0 && bb < NB) {
-            peak = W->grid_f[aa * NB + bb] <= f;
-          }
-        }
-      }
-      if (!peak) continue;
-      x[0] = W->vlo[0] + (W->vhi[0] - W->vlo[0]) * a / (N - 1);
-      if (nv == 2) x[1] = W->vlo[1] + (W->vhi[1] - W->vlo[1]) * b / (N - 1);
-      offer(W, f, x);
-    }
-  }
-  return polish(W);
-}
-
-// three or more variables: DIRECT-L and a Halton sample, then polishes
-static ts_status global(ts_worst* W) {
-  int nv = W->nv;
-  double x[VAR_MAX];
-  for (int p = 1; p <= W->s.samples; p++) {
-    for (int k = 0; k < nv; k++) {
-      x[k] = W->vlo[k] + (W->vhi[k] - W->vlo[k]) * halton((unsigned)p, W->primes[k]);
-    }
-    offer(W, eval_x(W, x), x);
-  }
-  for (int k = 0; k < nv; k++) x[k] = 0.5 * (W->vlo[k] + W->vhi[k]);
-  ts_status st = run_nlopt(W, NLOPT_GN_DIRECT_L, x, W->s.max_evaluations);
-  if (st != TS_OK) return st;
-  // the best point so far (DIRECT's or the sample's) is always polished
-  double f = W->best_f;
-  memcpy(x, W->best_x, (size_t)nv * sizeof *x);
-  if (W->ncand == W->s.starts) W->ncand--;  // in place of the sample's last
-  W->cand_f[W->ncand] = f;
-  memcpy(&W->cand_x[W->ncand * VAR_MAX], x, (size_t)nv * sizeof *x);
-  W->ncand++;
-  return polish(W);
-}
-
 // the worst case of joint W->i in the search set up (dynamic, A, V, csign)
 static ts_status search_joint(ts_worst* W, ts_worst_joint* r) {
   int n = W->m->n;
@@ -501,10 +379,12 @@ static ts_status search_joint(ts_worst* W, ts_worst_joint* r) {
     method = TS_WORST_CLOSED_FORM;
   } else if (W->nv <= 2) {
     method = TS_WORST_GRID;
-    st = grid(W);
+    ts_search S = search_of(W);
+    st = ts_search_grid(&S, W->nv == 1 ? W->s.grid_1d : W->s.grid_2d);
   } else {
     method = TS_WORST_GLOBAL;
-    st = global(W);
+    ts_search S = search_of(W);
+    st = ts_search_global(&S, W->s.samples, W->s.max_evaluations);
   }
   if (st != TS_OK) return st;
   // the best point, evaluated once more for its signed value

@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "test_main.h"
+#include "test_close.h"
 #include "test_shell.h"
 #include "test_readme.h"
 #include "torquesize/torquesize.h"
@@ -18,11 +19,6 @@
 #endif
 
 static const double RPM = 2.0 * M_PI / 60.0;  // rad/s per rpm
-
-static void assert_close(double got, double want, double rel) {
-  double tol = rel * fmax(1.0, fabs(want));
-  if (!(fabs(got - want) <= tol)) fail_msg("got %.17g want %.17g (tol %g)", got, want, tol);
-}
 
 static ts_model* load(const char* yaml) {
   ts_model* m = NULL;

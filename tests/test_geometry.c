@@ -12,6 +12,7 @@
 #include <string.h>
 
 #include "test_main.h"
+#include "test_load.h"
 #include "test_shell.h"
 #include "test_readme.h"
 #include "torquesize/torquesize.h"
@@ -21,14 +22,6 @@ static const double k_pi = 3.14159265358979323846;
 static void assert_close(double got, double want, double rel) {
   double tol = rel * fmax(1e-300, fabs(want));
   if (!(fabs(got - want) <= tol)) fail_msg("got %.17g want %.17g (tol %g)", got, want, tol);
-}
-
-static ts_model* load_text(const char* yaml) {
-  ts_model* m = NULL;
-  char err[512];
-  ts_status st = ts_model_load_string(&m, yaml, strlen(yaml), "test.yaml", err, sizeof err);
-  if (st != TS_OK) fail_msg("%s", err);
-  return m;
 }
 
 // the error message of a model that must not load

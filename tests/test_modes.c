@@ -10,23 +10,12 @@
 #include <string.h>
 
 #include "test_main.h"
+#include "test_load.h"
+#include "test_close.h"
 #include "test_shell.h"
 #include "torquesize/torquesize.h"
 
-static void assert_close(double got, double want, double rel) {
-  double tol = rel * fmax(1.0, fabs(want));
-  if (!(fabs(got - want) <= tol)) fail_msg("got %.17g want %.17g (tol %g)", got, want, tol);
-}
-
-static ts_model* load_text(const char* yaml) {
-  ts_model* m = NULL;
-  char err[512];
-  ts_status st = ts_model_load_string(&m, yaml, strlen(yaml), "test.yaml", err, sizeof err);
-  if (st != TS_OK) fail_msg("%s", err);
-  return m;
-}
-
-static ts_model* load_file(const char* rel, const char* overlay) {
+static ts_model* load_file_with(const char* rel, const char* overlay) {
   char path[512], over[512];
   snprintf(path, sizeof path, "%s/%s", TS_SOURCE_DIR, rel);
   ts_load_options o = {0};
@@ -52,7 +41,7 @@ static void modes_at(const ts_model* m, const double* q, double* w2, double* sha
 
 static void pendulum_hanging_and_tilted(void** state) {
   (void)state;
-  ts_model* m = load_file("data/pendulum.yaml", NULL);  // 1.5 kg at l = 0.8 m, g = 9.81
+  ts_model* m = load_file_with("data/pendulum.yaml", NULL);  // 1.5 kg at l = 0.8 m, g = 9.81
   double w2, g = 9.81, l = 0.8;
   double q = 0;  // hanging at rest
   modes_at(m, &q, &w2, NULL);
@@ -72,7 +61,7 @@ static void pendulum_hanging_and_tilted(void** state) {
 
 static void spring_mass(void** state) {
   (void)state;
-  ts_model* m = load_file("data/spring_mass.yaml", NULL);  // m = 2 kg, k = 50 N/m
+  ts_model* m = load_file_with("data/spring_mass.yaml", NULL);  // m = 2 kg, k = 50 N/m
   double q = 0.1, w2;
   modes_at(m, &q, &w2, NULL);
   assert_close(w2, 50.0 / 2.0, 1e-12);
@@ -136,7 +125,7 @@ static void two_carts_in_series(void** state) {
 // the energy, not the equation of motion)
 static void ur5e_identities(void** state) {
   (void)state;
-  ts_model* m = load_file("data/ur5e.yaml", "data/ur5e_drives.yaml");
+  ts_model* m = load_file_with("data/ur5e.yaml", "data/ur5e_drives.yaml");
   int n = m->n;
   ts_dyn_ws* w = ts_dyn_ws_create(m);
   double K[36], M[36], V[36], w2[6], work[4 * 36], q[6];

@@ -22,6 +22,7 @@
 #include <string.h>
 
 #include "test_main.h"
+#include "test_load.h"
 #include "test_shell.h"
 #include "test_readme.h"
 #include "torquesize/torquesize.h"
@@ -30,22 +31,6 @@ static const double PI = 3.14159265358979323846;
 
 static void assert_close(double got, double want, double tol) {
   if (!(fabs(got - want) <= tol)) fail_msg("got %.17g want %.17g (tol %g)", got, want, tol);
-}
-
-static ts_model* load_text(const char* yaml) {
-  ts_model* m = NULL;
-  char err[512];
-  ts_status st = ts_model_load_string(&m, yaml, strlen(yaml), "test.yaml", err, sizeof err);
-  if (st != TS_OK) fail_msg("%s", err);
-  return m;
-}
-
-static ts_model* load_file(const char* rel) {
-  char path[512], err[512];
-  snprintf(path, sizeof path, "%s/%s", TS_SOURCE_DIR, rel);
-  ts_model* m = NULL;
-  if (ts_model_load(&m, path, err, sizeof err) != TS_OK) fail_msg("%s", err);
-  return m;
 }
 
 static ts_reach_result reach_of(const ts_model* m) {

@@ -7,17 +7,13 @@
 #include <string.h>
 
 #include "test_main.h"
+#include "test_close.h"
 #include "test_shell.h"
 #include "torquesize/torquesize.h"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
 #endif
-
-static void assert_close(double got, double want, double rel) {
-  double tol = rel * fmax(1.0, fabs(want));
-  if (!(fabs(got - want) <= tol)) fail_msg("got %.17g want %.17g (tol %g)", got, want, tol);
-}
 
 static const char* k_gear_header =
     "name,type,ratio,rated_torque,rated_input_speed,rated_life,life_exponent,repeated_peak,"

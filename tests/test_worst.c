@@ -18,32 +18,13 @@
 #include <string.h>
 
 #include "test_main.h"
+#include "test_load.h"
+#include "test_close.h"
 #include "test_shell.h"
 #include "test_readme.h"
 #include "torquesize/torquesize.h"
 
 static const double G = 9.81, PI = 3.14159265358979323846;
-
-static void assert_close(double got, double want, double rel) {
-  double tol = rel * fmax(1.0, fabs(want));
-  if (!(fabs(got - want) <= tol)) fail_msg("got %.17g want %.17g (tol %g)", got, want, tol);
-}
-
-static ts_model* load_text(const char* yaml) {
-  ts_model* m = NULL;
-  char err[512];
-  ts_status st = ts_model_load_string(&m, yaml, strlen(yaml), "test.yaml", err, sizeof err);
-  if (st != TS_OK) fail_msg("%s", err);
-  return m;
-}
-
-static ts_model* load_file(const char* rel) {
-  char path[512], err[512];
-  snprintf(path, sizeof path, "%s/%s", TS_SOURCE_DIR, rel);
-  ts_model* m = NULL;
-  if (ts_model_load(&m, path, err, sizeof err) != TS_OK) fail_msg("%s", err);
-  return m;
-}
 
 // the worst holding torques of m (out: n)
 static void holding_of(const ts_model* m, ts_worst_joint* out) {

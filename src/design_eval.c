@@ -3,6 +3,7 @@
 #define _POSIX_C_SOURCE 200809L  // sysconf, pthreads
 #include "design_eval.h"
 
+#include <errno.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdint.h>
@@ -11,9 +12,11 @@
 #include <string.h>
 #include <unistd.h>
 
-static void set_err(char* err, size_t err_sz, const char* fmt, ...)
-    __attribute__((format(printf, 3, 4)));
-static void set_err(char* err, size_t err_sz, const char* fmt, ...) {
+//------------------------------------------------------------------------------------------------
+// Settings
+//------------------------------------------------------------------------------------------------
+
+void ts_de_err(char* err, size_t err_sz, const char* fmt, ...) {
   if (!err || !err_sz) return;
   va_list ap;
   va_start(ap, fmt);
@@ -21,22 +24,30 @@ static void set_err(char* err, size_t err_sz, const char* fmt, ...) {
   va_end(ap);
 }
 
-//------------------------------------------------------------------------------------------------
-// Settings
-//------------------------------------------------------------------------------------------------
+int ts_de_read_number(const char* s, char stop_char, double* out, const char** end) {
+  // strtod would skip blanks; a number must start where s does
+  if (!*s || *s == ' ') return -1;
+  char* e;
+  errno = 0;
+  double v = strtod(s, &e);
+  if (e == s || *e != stop_char || errno == ERANGE || !isfinite(v)) return -1;
+  *out = v;
+  *end = e;
+  return 0;
+}
 
 ts_status ts_de_check_setup(const ts_model* m, const ts_traj* tr, size_t shard_k, size_t shard_n,
                             double margin, char* err, size_t err_sz) {
   if (tr->ndof != m->n || tr->ns < 2) {
-    set_err(err, err_sz, "the trajectory needs %d joints and at least 2 samples", m->n);
+    ts_de_err(err, err_sz, "the trajectory needs %d joints and at least 2 samples", m->n);
     return TS_ERR_USAGE;
   }
   if (shard_n < 1 || shard_k >= shard_n) {
-    set_err(err, err_sz, "shard %zu/%zu: K must be in 0 .. N-1", shard_k, shard_n);
+    ts_de_err(err, err_sz, "shard %zu/%zu: K must be in 0 .. N-1", shard_k, shard_n);
     return TS_ERR_USAGE;
   }
   if (!(margin < 1.0)) {
-    set_err(err, err_sz, "the margin must be below 1");
+    ts_de_err(err, err_sz, "the margin must be below 1");
     return TS_ERR_USAGE;
   }
   return TS_OK;

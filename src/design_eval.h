@@ -22,6 +22,13 @@
 // Settings
 //------------------------------------------------------------------------------------------------
 
+// a message into err (err_sz bytes; nothing when err is NULL)
+void ts_de_err(char* err, size_t err_sz, const char* fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+
+// a finite number at s, no blank first, ending at *end == stop_char; 0 on success
+int ts_de_read_number(const char* s, char stop_char, double* out, const char** end);
+
 // what a sweep and a study check alike: tr has m's joints and at least 2 samples, 0 <= K < N
 // for shard K/N, margin < 1. TS_OK, else TS_ERR_USAGE with the message in err (may be NULL).
 ts_status ts_de_check_setup(const ts_model* m, const ts_traj* tr, size_t shard_k, size_t shard_n,

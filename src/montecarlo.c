@@ -12,44 +12,22 @@
 #include "design_eval.h"
 #include "torquesize/regressor.h"
 
-static void set_err(char* err, size_t err_sz, const char* fmt, ...)
-    __attribute__((format(printf, 3, 4)));
-static void set_err(char* err, size_t err_sz, const char* fmt, ...) {
-  if (!err || !err_sz) return;
-  va_list ap;
-  va_start(ap, fmt);
-  vsnprintf(err, err_sz, fmt, ap);
-  va_end(ap);
-}
-
 //------------------------------------------------------------------------------------------------
 // Variables and random numbers
 //------------------------------------------------------------------------------------------------
-
-// a finite number ending at *end == stop_char
-static int read_number(const char* s, char stop_char, double* out, const char** end) {
-  if (!*s || *s == ' ' || *s == stop_char) return -1;
-  char* e;
-  errno = 0;
-  double v = strtod(s, &e);
-  if (e == s || *e != stop_char || errno == ERANGE || !isfinite(v)) return -1;
-  *out = v;
-  *end = e;
-  return 0;
-}
 
 ts_status ts_mc_var_parse(ts_mc_var* v, const ts_model* m, const char* text, char* err,
                           size_t err_sz) {
   if (!v || !m || !text) return TS_ERR_USAGE;
   const char* eq = strchr(text, '=');
   if (!eq || eq == text) {
-    set_err(err, err_sz, "'%s' is not PATH=normal(MEAN,SD) or PATH=uniform(LO,HI)", text);
+    ts_de_err(err, err_sz, "'%s' is not PATH=normal(MEAN,SD) or PATH=uniform(LO,HI)", text);
     return TS_ERR_INPUT;
   }
   size_t pl = (size_t)(eq - text);
   char path[TS_PATH_MAX];
   if (pl >= sizeof path) {
-    set_err(err, err_sz, "the path of '%s' is too long", text);
+    ts_de_err(err, err_sz, "the path of '%s' is too long", text);
     return TS_ERR_INPUT;
   }
   memcpy(path, text, pl);
@@ -62,27 +40,28 @@ ts_status ts_mc_var_parse(ts_mc_var* v, const ts_model* m, const char* text, cha
   } else if (strncmp(d, "uniform(", 8) == 0) {
     dist = TS_MC_UNIFORM, p = d + 8;
   } else {
-    set_err(err, err_sz, "%s: unknown distribution '%s' (normal(MEAN,SD) or uniform(LO,HI))", path,
-            d);
+    ts_de_err(err, err_sz, "%s: unknown distribution '%s' (normal(MEAN,SD) or uniform(LO,HI))",
+              path, d);
     return TS_ERR_INPUT;
   }
   double a, b;
-  if (read_number(p, ',', &a, &p) != 0 || read_number(p + 1, ')', &b, &p) != 0 || p[1] != 0) {
-    set_err(err, err_sz, "%s: '%s' is not %s with two finite numbers", path, d,
-            dist == TS_MC_NORMAL ? "normal(MEAN,SD)" : "uniform(LO,HI)");
+  if (ts_de_read_number(p, ',', &a, &p) != 0 || ts_de_read_number(p + 1, ')', &b, &p) != 0 ||
+      p[1] != 0) {
+    ts_de_err(err, err_sz, "%s: '%s' is not %s with two finite numbers", path, d,
+              dist == TS_MC_NORMAL ? "normal(MEAN,SD)" : "uniform(LO,HI)");
     return TS_ERR_INPUT;
   }
   if (dist == TS_MC_NORMAL && b < 0) {
-    set_err(err, err_sz, "%s: the standard deviation must be >= 0, not %g", path, b);
+    ts_de_err(err, err_sz, "%s: the standard deviation must be >= 0, not %g", path, b);
     return TS_ERR_INPUT;
   }
   if (dist == TS_MC_UNIFORM && !(a < b)) {
-    set_err(err, err_sz, "%s: uniform(LO,HI) needs LO < HI, not %g >= %g", path, a, b);
+    ts_de_err(err, err_sz, "%s: uniform(LO,HI) needs LO < HI, not %g >= %g", path, a, b);
     return TS_ERR_INPUT;
   }
   char perr[256];
   if (ts_path_parse(&v->path, m, path, perr, sizeof perr) != TS_OK) {
-    set_err(err, err_sz, "%s", perr);
+    ts_de_err(err, err_sz, "%s", perr);
     return TS_ERR_INPUT;
   }
   v->dist = dist;
@@ -217,7 +196,7 @@ ts_status ts_mc_create(ts_mc** out, const ts_model* m, const ts_traj* tr, const 
   if (!m || !tr || !vars) return TS_ERR_USAGE;
   ts_mc_settings set = settings ? *settings : ts_mc_default_settings();
   if (nvars < 1 || nvars > TS_MC_VAR_MAX) {
-    set_err(err, err_sz, "a study needs 1 to %d variables, not %d", TS_MC_VAR_MAX, nvars);
+    ts_de_err(err, err_sz, "a study needs 1 to %d variables, not %d", TS_MC_VAR_MAX, nvars);
     return TS_ERR_USAGE;
   }
   ts_status st0 = ts_de_check_setup(m, tr, set.shard_k, set.shard_n, set.margin, err, err_sz);
@@ -226,7 +205,7 @@ ts_status ts_mc_create(ts_mc** out, const ts_model* m, const ts_traj* tr, const 
     for (int j = 0; j < i; j++) {
       const ts_path *a = &vars[j].path, *b = &vars[i].path;
       if (ts_de_same_path(a, b)) {
-        set_err(err, err_sz, "%s is varied twice", b->text);
+        ts_de_err(err, err_sz, "%s is varied twice", b->text);
         return TS_ERR_USAGE;
       }
     }
@@ -457,7 +436,7 @@ ts_status ts_mc_summary_finish(ts_mc_summary* s, size_t worst, ts_mc_stats* out,
   qsort(keys, R, sizeof *keys, cmp_index);
   for (size_t r = 1; r < R; r++) {
     if (keys[r].index == keys[r - 1].index) {
-      set_err(err, err_sz, "draw %zu is there twice", keys[r].index);
+      ts_de_err(err, err_sz, "draw %zu is there twice", keys[r].index);
       free(keys), free(col);
       return TS_ERR_INPUT;
     }

@@ -16,57 +16,35 @@
 #define SWEEP_TOL 1e-9  // of a step: a value this close to STOP is STOP
 #define SWEEP_COUNT_MAX (1ull << 40)
 
-static void set_err(char* err, size_t err_sz, const char* fmt, ...)
-    __attribute__((format(printf, 3, 4)));
-static void set_err(char* err, size_t err_sz, const char* fmt, ...) {
-  if (!err || !err_sz) return;
-  va_list ap;
-  va_start(ap, fmt);
-  vsnprintf(err, err_sz, fmt, ap);
-  va_end(ap);
-}
-
 //------------------------------------------------------------------------------------------------
 // Axes
 //------------------------------------------------------------------------------------------------
-
-// a finite number ending at *end == stop_char; 0 on success
-static int read_number(const char* s, char stop_char, double* out, const char** end) {
-  if (!*s || *s == ':' || *s == ' ') return -1;
-  char* e;
-  errno = 0;
-  double v = strtod(s, &e);
-  if (e == s || *e != stop_char || errno == ERANGE || !isfinite(v)) return -1;
-  *out = v;
-  *end = e;
-  return 0;
-}
 
 ts_status ts_sweep_range_parse(ts_sweep_axis* a, const char* range, char* err, size_t err_sz) {
   if (!a || !range) return TS_ERR_USAGE;
   double v[3];
   const char* p = range;
   for (int k = 0; k < 3; k++) {
-    if (read_number(p, k < 2 ? ':' : '\0', &v[k], &p) != 0) {
-      set_err(err, err_sz, "'%s' is not START:STOP:STEP (three finite numbers)", range);
+    if (ts_de_read_number(p, k < 2 ? ':' : '\0', &v[k], &p) != 0) {
+      ts_de_err(err, err_sz, "'%s' is not START:STOP:STEP (three finite numbers)", range);
       return TS_ERR_INPUT;
     }
     if (k < 2) p++;
   }
   double start = v[0], stop = v[1], step = v[2];
   if (step == 0.0) {
-    set_err(err, err_sz, "'%s': the step must not be 0", range);
+    ts_de_err(err, err_sz, "'%s': the step must not be 0", range);
     return TS_ERR_INPUT;
   }
   if ((stop > start && step < 0) || (stop < start && step > 0)) {
-    set_err(err, err_sz,
-            "'%s': the step %g goes away from STOP (it needs the sign of STOP - START)", range,
-            step);
+    ts_de_err(err, err_sz,
+              "'%s': the step %g goes away from STOP (it needs the sign of STOP - START)", range,
+              step);
     return TS_ERR_INPUT;
   }
   double span = (stop - start) / step;  // >= 0
   if (!isfinite(span) || span + 1 > (double)SWEEP_COUNT_MAX) {
-    set_err(err, err_sz, "'%s' has too many values (at most 2^40)", range);
+    ts_de_err(err, err_sz, "'%s' has too many values (at most 2^40)", range);
     return TS_ERR_INPUT;
   }
   a->start = start;
@@ -82,12 +60,12 @@ ts_status ts_sweep_axis_parse(ts_sweep_axis* a, const ts_model* m, const char* t
   memset(a, 0, sizeof *a);
   const char* eq = strchr(text, '=');
   if (!eq || eq == text) {
-    set_err(err, err_sz, "'%s' is not PATH=START:STOP:STEP", text);
+    ts_de_err(err, err_sz, "'%s' is not PATH=START:STOP:STEP", text);
     return TS_ERR_INPUT;
   }
   size_t len = (size_t)(eq - text);
   if (len >= TS_PATH_MAX) {
-    set_err(err, err_sz, "the path of '%s' is too long", text);
+    ts_de_err(err, err_sz, "the path of '%s' is too long", text);
     return TS_ERR_INPUT;
   }
   char path[TS_PATH_MAX];
@@ -95,12 +73,12 @@ ts_status ts_sweep_axis_parse(ts_sweep_axis* a, const ts_model* m, const char* t
   path[len] = 0;
   char perr[512];
   if (ts_path_parse(&a->path, m, path, perr, sizeof perr) != TS_OK) {
-    set_err(err, err_sz, "--vary %s: %s", path, perr);
+    ts_de_err(err, err_sz, "--vary %s: %s", path, perr);
     return TS_ERR_INPUT;
   }
   char rerr[512];
   if (ts_sweep_range_parse(a, eq + 1, rerr, sizeof rerr) != TS_OK) {
-    set_err(err, err_sz, "--vary %s: %s", path, rerr);
+    ts_de_err(err, err_sz, "--vary %s: %s", path, rerr);
     return TS_ERR_INPUT;
   }
   a->is_speed = 0;
@@ -112,12 +90,12 @@ ts_status ts_sweep_speed_parse(ts_sweep_axis* a, const char* range, char* err, s
   memset(a, 0, sizeof *a);
   char rerr[512];
   if (ts_sweep_range_parse(a, range, rerr, sizeof rerr) != TS_OK) {
-    set_err(err, err_sz, "--speed-vary: %s", rerr);
+    ts_de_err(err, err_sz, "--speed-vary: %s", rerr);
     return TS_ERR_INPUT;
   }
   double last = ts_sweep_axis_value(a, a->count - 1);
   if (!(a->start > 0) || !(last > 0)) {
-    set_err(err, err_sz, "--speed-vary %s: speed factors must be positive", range);
+    ts_de_err(err, err_sz, "--speed-vary %s: speed factors must be positive", range);
     return TS_ERR_INPUT;
   }
   a->is_speed = 1;
@@ -267,7 +245,7 @@ ts_status ts_sweep_create(ts_sweep** out, const ts_model* m, const ts_traj* tr,
   if (!m || !tr || !axes) return TS_ERR_USAGE;
   ts_sweep_settings set = settings ? *settings : ts_sweep_default_settings();
   if (naxes < 1 || naxes > TS_SWEEP_AXIS_MAX) {
-    set_err(err, err_sz, "a sweep needs 1 to %d axes, not %d", TS_SWEEP_AXIS_MAX, naxes);
+    ts_de_err(err, err_sz, "a sweep needs 1 to %d axes, not %d", TS_SWEEP_AXIS_MAX, naxes);
     return TS_ERR_USAGE;
   }
   ts_status st0 = ts_de_check_setup(m, tr, set.shard_k, set.shard_n, set.margin, err, err_sz);
@@ -283,7 +261,7 @@ ts_status ts_sweep_create(ts_sweep** out, const ts_model* m, const ts_traj* tr,
   int nspeed = 0, k = 0;
   for (int i = 0; i < naxes; i++) {
     if (axes[i].count < 1) {
-      set_err(err, err_sz, "axis %s has no values", axes[i].path.text);
+      ts_de_err(err, err_sz, "axis %s has no values", axes[i].path.text);
       ts_sweep_destroy(s);
       return TS_ERR_USAGE;
     }
@@ -294,7 +272,7 @@ ts_status ts_sweep_create(ts_sweep** out, const ts_model* m, const ts_traj* tr,
     for (int j = 0; j < k; j++) {
       const ts_path *a = &s->axes[j].path, *b = &axes[i].path;
       if (ts_de_same_path(a, b)) {
-        set_err(err, err_sz, "%s is varied twice", b->text);
+        ts_de_err(err, err_sz, "%s is varied twice", b->text);
         ts_sweep_destroy(s);
         return TS_ERR_USAGE;
       }
@@ -302,7 +280,7 @@ ts_status ts_sweep_create(ts_sweep** out, const ts_model* m, const ts_traj* tr,
     s->axes[k++] = axes[i];
   }
   if (nspeed > 1) {
-    set_err(err, err_sz, "at most one speed axis");
+    ts_de_err(err, err_sz, "at most one speed axis");
     ts_sweep_destroy(s);
     return TS_ERR_USAGE;
   }
@@ -313,7 +291,7 @@ ts_status ts_sweep_create(ts_sweep** out, const ts_model* m, const ts_traj* tr,
   s->points = 1;
   for (int i = 0; i < naxes; i++) {
     if (s->axes[i].count > SIZE_MAX / s->points) {
-      set_err(err, err_sz, "the grid has too many points");
+      ts_de_err(err, err_sz, "the grid has too many points");
       ts_sweep_destroy(s);
       return TS_ERR_USAGE;
     }
@@ -350,10 +328,11 @@ ts_status ts_sweep_create(ts_sweep** out, const ts_model* m, const ts_traj* tr,
     const ts_waypoints* sp = set.task;
     ts_status st = TS_OK;
     if (sp->profile != TS_WP_QUINTIC && sp->profile != TS_WP_SPLINE) {
-      set_err(err, err_sz,
-              "%s: a sweep holds a Cartesian task with a timed profile (quintic or spline), whose "
-              "samples do not change with the design",
-              sp->source ? sp->source : "task");
+      ts_de_err(
+          err, err_sz,
+          "%s: a sweep holds a Cartesian task with a timed profile (quintic or spline), whose "
+          "samples do not change with the design",
+          sp->source ? sp->source : "task");
       ts_sweep_destroy(s);
       return TS_ERR_INPUT;
     }
@@ -362,7 +341,7 @@ ts_status ts_sweep_create(ts_sweep** out, const ts_model* m, const ts_traj* tr,
       st = ts_task_create(&w->task, sp, m, err, err_sz);
       if (st == TS_OK) st = ts_task_solve(w->task, m, &w->ttraj, err, err_sz);
       if (st == TS_OK && (w->ttraj->ns != tr->ns || w->ttraj->ndof != tr->ndof)) {
-        set_err(err, err_sz, "the trajectory given is not the task's for the model");
+        ts_de_err(err, err_sz, "the trajectory given is not the task's for the model");
         st = TS_ERR_USAGE;
       }
       if (st == TS_OK && i == 0) {

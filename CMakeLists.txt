@@ -68,6 +68,7 @@ set(TS_SOURCES
   src/stop.c
   src/worst.c
   src/reach.c
+  src/search_util.c
   src/budget.c
   src/csv_util.c
   src/catalog.c
@@ -81,6 +82,7 @@ set(TS_SOURCES
   src/sweep.c
   src/regressor.c
   src/montecarlo.c
+  src/design_eval.c
   src/report_json.c
   src/report.c
   src/plot.c

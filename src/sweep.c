@@ -1,74 +1,50 @@
 // torquesize: what-if sweeps over a grid of model values and speed factors (see sweep.h).
-#define _POSIX_C_SOURCE 200809L  // sysconf, pthreads
 #include "torquesize/sweep.h"
 
+#include "design_eval.h"
 #include "torquesize/ik.h"
 
 #include <errno.h>
 #include <math.h>
 #include <stddef.h>
-#include <pthread.h>
 #include <stdarg.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
 
 #define SWEEP_TOL 1e-9  // of a step: a value this close to STOP is STOP
 #define SWEEP_COUNT_MAX (1ull << 40)
 
-static void set_err(char* err, size_t err_sz, const char* fmt, ...)
-    __attribute__((format(printf, 3, 4)));
-static void set_err(char* err, size_t err_sz, const char* fmt, ...) {
-  if (!err || !err_sz) return;
-  va_list ap;
-  va_start(ap, fmt);
-  vsnprintf(err, err_sz, fmt, ap);
-  va_end(ap);
-}
-
 //------------------------------------------------------------------------------------------------
 // Axes
 //------------------------------------------------------------------------------------------------
-
-// a finite number ending at *end == stop_char; 0 on success
-static int read_number(const char* s, char stop_char, double* out, const char** end) {
-  if (!*s || *s == ':' || *s == ' ') return -1;
-  char* e;
-  errno = 0;
-  double v = strtod(s, &e);
-  if (e == s || *e != stop_char || errno == ERANGE || !isfinite(v)) return -1;
-  *out = v;
-  *end = e;
-  return 0;
-}
 
 ts_status ts_sweep_range_parse(ts_sweep_axis* a, const char* range, char* err, size_t err_sz) {
   if (!a || !range) return TS_ERR_USAGE;
   double v[3];
   const char* p = range;
   for (int k = 0; k < 3; k++) {
-    if (read_number(p, k < 2 ? ':' : '\0', &v[k], &p) != 0) {
-      set_err(err, err_sz, "'%s' is not START:STOP:STEP (three finite numbers)", range);
+    if (ts_de_read_number(p, k < 2 ? ':' : '\0', &v[k], &p) != 0) {
+      ts_de_err(err, err_sz, "'%s' is not START:STOP:STEP (three finite numbers)", range);
       return TS_ERR_INPUT;
     }
     if (k < 2) p++;
   }
   double start = v[0], stop = v[1], step = v[2];
   if (step == 0.0) {
-    set_err(err, err_sz, "'%s': the step must not be 0", range);
+    ts_de_err(err, err_sz, "'%s': the step must not be 0", range);
     return TS_ERR_INPUT;
   }
   if ((stop > start && step < 0) || (stop < start && step > 0)) {
-    set_err(err, err_sz,
-            "'%s': the step %g goes away from STOP (it needs the sign of STOP - START)", range,
-            step);
+    ts_de_err(err, err_sz,
+              "'%s': the step %g goes away from STOP (it needs the sign of STOP - START)", range,
+              step);
     return TS_ERR_INPUT;
   }
   double span = (stop - start) / step;  // >= 0
   if (!isfinite(span) || span + 1 > (double)SWEEP_COUNT_MAX) {
-    set_err(err, err_sz, "'%s' has too many values (at most 2^40)", range);
+    ts_de_err(err, err_sz, "'%s' has too many values (at most 2^40)", range);
     return TS_ERR_INPUT;
   }
   a->start = start;
@@ -84,12 +60,12 @@ ts_status ts_sweep_axis_parse(ts_sweep_axis* a, const ts_model* m, const char* t
   memset(a, 0, sizeof *a);
   const char* eq = strchr(text, '=');
   if (!eq || eq == text) {
-    set_err(err, err_sz, "'%s' is not PATH=START:STOP:STEP", text);
+    ts_de_err(err, err_sz, "'%s' is not PATH=START:STOP:STEP", text);
     return TS_ERR_INPUT;
   }
   size_t len = (size_t)(eq - text);
   if (len >= TS_PATH_MAX) {
-    set_err(err, err_sz, "the path of '%s' is too long", text);
+    ts_de_err(err, err_sz, "the path of '%s' is too long", text);
     return TS_ERR_INPUT;
   }
   char path[TS_PATH_MAX];
@@ -97,12 +73,12 @@ ts_status ts_sweep_axis_parse(ts_sweep_axis* a, const ts_model* m, const char* t
   path[len] = 0;
   char perr[512];
   if (ts_path_parse(&a->path, m, path, perr, sizeof perr) != TS_OK) {
-    set_err(err, err_sz, "--vary %s: %s", path, perr);
+    ts_de_err(err, err_sz, "--vary %s: %s", path, perr);
     return TS_ERR_INPUT;
   }
   char rerr[512];
   if (ts_sweep_range_parse(a, eq + 1, rerr, sizeof rerr) != TS_OK) {
-    set_err(err, err_sz, "--vary %s: %s", path, rerr);
+    ts_de_err(err, err_sz, "--vary %s: %s", path, rerr);
     return TS_ERR_INPUT;
   }
   a->is_speed = 0;
@@ -114,12 +90,12 @@ ts_status ts_sweep_speed_parse(ts_sweep_axis* a, const char* range, char* err, s
   memset(a, 0, sizeof *a);
   char rerr[512];
   if (ts_sweep_range_parse(a, range, rerr, sizeof rerr) != TS_OK) {
-    set_err(err, err_sz, "--speed-vary: %s", rerr);
+    ts_de_err(err, err_sz, "--speed-vary: %s", rerr);
     return TS_ERR_INPUT;
   }
   double last = ts_sweep_axis_value(a, a->count - 1);
   if (!(a->start > 0) || !(last > 0)) {
-    set_err(err, err_sz, "--speed-vary %s: speed factors must be positive", range);
+    ts_de_err(err, err_sz, "--speed-vary %s: speed factors must be positive", range);
     return TS_ERR_INPUT;
   }
   a->is_speed = 1;
@@ -139,20 +115,11 @@ double ts_sweep_axis_value(const ts_sweep_axis* a, size_t i) {
 //------------------------------------------------------------------------------------------------
 
 typedef struct worker {
+  ts_de_worker d;  // model copy, metrics, fast path's torques of the point (ns x n)
   struct ts_sweep* s;
-  ts_model* m;  // this thread's copy
-  ts_dyn_ws* w;
-  ts_metrics* acc;
   ts_traj* tr;     // scaled copy of the trajectory (speed axis only), else NULL
   ts_task* task;   // the Cartesian task (settings.task), this thread's, else NULL
   ts_traj* ttraj;  // the task solved for the point
-  ts_joint_metrics* jm;
-  ts_joint_check* jc;
-  size_t first;                // block rows first, first + stride, ... < nrows
-  size_t stride, nrows, row0;  // row0: shard-local row of the block's first row
-  size_t refused_index;        // lowest refused point index of this block, SIZE_MAX when none
-  char err[512];               // its message
-  pthread_t thread;
 } worker;
 
 struct ts_sweep {
@@ -171,6 +138,7 @@ struct ts_sweep {
   // the fast path: base torques (ns x n), per-unit torques of each axis (naxes x ns x n), base
   // values x0 (naxes); NULL when not used
   double *tau0, *g, *x0;
+  double max_speed[TS_MAX_DOF];  // fast path: max |qd| per joint over the trajectory
 };
 
 // an axis the torques are affine in: a mass, or a shaped link's density
@@ -237,6 +205,11 @@ static int fast_setup(ts_sweep* s) {
     s->tau0 = s->g = s->x0 = NULL;
     return (c && w) ? 0 : -1;
   }
+  ts_de_max_speed(s->max_speed, s->tr);
+  for (int i = 0; i < s->nworkers; i++) {
+    s->workers[i].d.tau = malloc(per * sizeof(double));
+    if (!s->workers[i].d.tau) return -1;
+  }
   return 1;
 }
 
@@ -248,14 +221,10 @@ ts_sweep_settings ts_sweep_default_settings(void) {
 }
 
 static void worker_free(worker* w) {
-  ts_model_destroy(w->m);
-  ts_dyn_ws_destroy(w->w);
-  ts_metrics_destroy(w->acc);
+  ts_de_free(&w->d);
   ts_traj_destroy(w->tr);
   ts_task_destroy(w->task);
   ts_traj_destroy(w->ttraj);
-  free(w->jm);
-  free(w->jc);
 }
 
 void ts_sweep_destroy(ts_sweep* s) {
@@ -276,26 +245,13 @@ ts_status ts_sweep_create(ts_sweep** out, const ts_model* m, const ts_traj* tr,
   if (!m || !tr || !axes) return TS_ERR_USAGE;
   ts_sweep_settings set = settings ? *settings : ts_sweep_default_settings();
   if (naxes < 1 || naxes > TS_SWEEP_AXIS_MAX) {
-    set_err(err, err_sz, "a sweep needs 1 to %d axes, not %d", TS_SWEEP_AXIS_MAX, naxes);
+    ts_de_err(err, err_sz, "a sweep needs 1 to %d axes, not %d", TS_SWEEP_AXIS_MAX, naxes);
     return TS_ERR_USAGE;
   }
-  if (tr->ndof != m->n || tr->ns < 2) {
-    set_err(err, err_sz, "the trajectory needs %d joints and at least 2 samples", m->n);
-    return TS_ERR_USAGE;
-  }
-  if (set.shard_n < 1 || set.shard_k >= set.shard_n) {
-    set_err(err, err_sz, "shard %zu/%zu: K must be in 0 .. N-1", set.shard_k, set.shard_n);
-    return TS_ERR_USAGE;
-  }
-  if (!(set.margin < 1.0)) {
-    set_err(err, err_sz, "the margin must be below 1");
-    return TS_ERR_USAGE;
-  }
+  ts_status st0 = ts_de_check_setup(m, tr, set.shard_k, set.shard_n, set.margin, err, err_sz);
+  if (st0 != TS_OK) return st0;
   if (set.block == 0) set.block = 256;
-  if (set.threads <= 0) {
-    long nc = sysconf(_SC_NPROCESSORS_ONLN);
-    set.threads = nc > 0 ? (int)(nc > 1024 ? 1024 : nc) : 1;
-  }
+  set.threads = ts_de_threads(set.threads);
   ts_sweep* s = calloc(1, sizeof *s);
   if (!s) return TS_ERR_NOMEM;
   s->tr = tr;
@@ -305,7 +261,7 @@ ts_status ts_sweep_create(ts_sweep** out, const ts_model* m, const ts_traj* tr,
   int nspeed = 0, k = 0;
   for (int i = 0; i < naxes; i++) {
     if (axes[i].count < 1) {
-      set_err(err, err_sz, "axis %s has no values", axes[i].path.text);
+      ts_de_err(err, err_sz, "axis %s has no values", axes[i].path.text);
       ts_sweep_destroy(s);
       return TS_ERR_USAGE;
     }
@@ -315,8 +271,8 @@ ts_status ts_sweep_create(ts_sweep** out, const ts_model* m, const ts_traj* tr,
     }
     for (int j = 0; j < k; j++) {
       const ts_path *a = &s->axes[j].path, *b = &axes[i].path;
-      if (a->kind == b->kind && a->joint == b->joint && a->offset == b->offset) {
-        set_err(err, err_sz, "%s is varied twice", b->text);
+      if (ts_de_same_path(a, b)) {
+        ts_de_err(err, err_sz, "%s is varied twice", b->text);
         ts_sweep_destroy(s);
         return TS_ERR_USAGE;
       }
@@ -324,7 +280,7 @@ ts_status ts_sweep_create(ts_sweep** out, const ts_model* m, const ts_traj* tr,
     s->axes[k++] = axes[i];
   }
   if (nspeed > 1) {
-    set_err(err, err_sz, "at most one speed axis");
+    ts_de_err(err, err_sz, "at most one speed axis");
     ts_sweep_destroy(s);
     return TS_ERR_USAGE;
   }
@@ -335,7 +291,7 @@ ts_status ts_sweep_create(ts_sweep** out, const ts_model* m, const ts_traj* tr,
   s->points = 1;
   for (int i = 0; i < naxes; i++) {
     if (s->axes[i].count > SIZE_MAX / s->points) {
-      set_err(err, err_sz, "the grid has too many points");
+      ts_de_err(err, err_sz, "the grid has too many points");
       ts_sweep_destroy(s);
       return TS_ERR_USAGE;
     }
@@ -358,17 +314,10 @@ ts_status ts_sweep_create(ts_sweep** out, const ts_model* m, const ts_traj* tr,
   for (int i = 0; !fail && i < s->nworkers; i++) {
     worker* w = &s->workers[i];
     w->s = s;
-    w->m = ts_model_clone(m);
-    w->w = w->m ? ts_dyn_ws_create(w->m) : NULL;
-    w->acc = w->m ? ts_metrics_create(w->m) : NULL;
-    if (w->acc) ts_metrics_set_ambient(w->acc, ts_budget_ambient(s->set.budget));
-    w->jm = calloc(n, sizeof *w->jm);
-    w->jc = calloc(n, sizeof *w->jc);
+    fail = ts_de_init(&w->d, m, s->set.budget, tr->ns) != 0;
     w->tr = nspeed ? ts_traj_create(tr->ndof, tr->ns) : NULL;
     if (w->tr && tr->wrench && ts_traj_alloc_wrench(w->tr) != TS_OK) fail = 1;
-    fail = fail || !w->m || !w->w || !w->acc || !w->jm || !w->jc || (nspeed && !w->tr);
-    // the record sized once: the points' sample loops allocate nothing
-    if (!fail && ts_metrics_reserve(w->acc, tr->ns) != TS_OK) fail = 1;
+    fail = fail || (nspeed && !w->tr);
   }
   if (fail || fast_setup(s) < 0) {
     ts_sweep_destroy(s);
@@ -379,10 +328,11 @@ ts_status ts_sweep_create(ts_sweep** out, const ts_model* m, const ts_traj* tr,
     const ts_waypoints* sp = set.task;
     ts_status st = TS_OK;
     if (sp->profile != TS_WP_QUINTIC && sp->profile != TS_WP_SPLINE) {
-      set_err(err, err_sz,
-              "%s: a sweep holds a Cartesian task with a timed profile (quintic or spline), whose "
-              "samples do not change with the design",
-              sp->source ? sp->source : "task");
+      ts_de_err(
+          err, err_sz,
+          "%s: a sweep holds a Cartesian task with a timed profile (quintic or spline), whose "
+          "samples do not change with the design",
+          sp->source ? sp->source : "task");
       ts_sweep_destroy(s);
       return TS_ERR_INPUT;
     }
@@ -391,7 +341,7 @@ ts_status ts_sweep_create(ts_sweep** out, const ts_model* m, const ts_traj* tr,
       st = ts_task_create(&w->task, sp, m, err, err_sz);
       if (st == TS_OK) st = ts_task_solve(w->task, m, &w->ttraj, err, err_sz);
       if (st == TS_OK && (w->ttraj->ns != tr->ns || w->ttraj->ndof != tr->ndof)) {
-        set_err(err, err_sz, "the trajectory given is not the task's for the model");
+        ts_de_err(err, err_sz, "the trajectory given is not the task's for the model");
         st = TS_ERR_USAGE;
       }
       if (st == TS_OK && i == 0) {
@@ -426,15 +376,14 @@ void ts_sweep_point_values(const ts_sweep* s, size_t index, double* values) {
   }
 }
 
-// evaluate one point into block slot b
 // a point on the fast path: tau = tau0 + sum_i (v_i - x0_i) g_i, then peak, RMS, speed and
 // envelope use as ts_metrics computes them, checked against the base model's limits (masses
 // change no limit); a negative mass is refused as the full path refuses it
 static void eval_point_fast(worker* w, const double* v, size_t index, size_t b) {
+  ts_de_worker* d = &w->d;
   ts_sweep* s = w->s;
   const ts_model* m = s->base;
-  const ts_traj* tr = s->tr;
-  size_t n = (size_t)s->n, ns = tr->ns, per = ns * n;
+  size_t n = (size_t)s->n, per = s->tr->ns * n;
   double *peak = s->peak + b * n, *rms = s->rms + b * n, *util = s->util + b * n;
   int refused = 0;
   for (int i = 0; i < s->naxes; i++) {
@@ -447,44 +396,26 @@ static void eval_point_fast(worker* w, const double* v, size_t index, size_t b) 
     for (size_t j = 0; j < n; j++) peak[j] = rms[j] = util[j] = NAN;
     s->pass[b] = 0;
     s->refused[b] = 1;
-    if (w->refused_index == SIZE_MAX) {
-      w->refused_index = index;
-      snprintf(w->err, sizeof w->err, "point %zu: a mass must be >= 0 (a density > 0)", index);
-    }
+    char err[128];
+    snprintf(err, sizeof err, "point %zu: a mass must be >= 0 (a density > 0)", index);
+    ts_de_refuse(d, index, err);
     return;
   }
   double dx[TS_SWEEP_AXIS_MAX];
   for (int i = 0; i < s->naxes; i++) dx[i] = v[i] - s->x0[i];
-  for (size_t j = 0; j < n; j++) {
-    const ts_actuator* act = &m->joints[j].act;
-    double pk = 0, speed = 0, env = act->n_envelope > 0 ? 0 : NAN, integral = 0, prev = 0;
-    for (size_t k = 0; k < ns; k++) {
-      double tau = s->tau0[k * n + j];
-      for (int i = 0; i < s->naxes; i++) tau += dx[i] * s->g[(size_t)i * per + k * n + j];
-      double at = fabs(tau), av = fabs(tr->qd[k * n + j]);
-      pk = fmax(pk, at);
-      speed = fmax(speed, av);
-      if (act->n_envelope > 0) env = fmax(env, ts_envelope_use(act, av, at));
-      double f = tau * tau;
-      if (k > 0) integral += 0.5 * (prev + f) * (tr->t[k] - tr->t[k - 1]);
-      prev = f;
-    }
-    memset(&w->jm[j], 0, sizeof w->jm[j]);
-    w->jm[j].peak = pk;
-    w->jm[j].rms = sqrt(integral / (tr->t[ns - 1] - tr->t[0]));
-    w->jm[j].max_speed = speed;
-    w->jm[j].envelope_util = env;
-    peak[j] = pk;
-    rms[j] = w->jm[j].rms;
+  for (size_t k = 0; k < per; k++) {
+    double tau = s->tau0[k];
+    for (int i = 0; i < s->naxes; i++) tau += dx[i] * s->g[(size_t)i * per + k];
+    d->tau[k] = tau;
   }
-  s->pass[b] = ts_check_limits(m, s->set.budget, s->set.margin, w->jm, w->jc);
-  for (size_t j = 0; j < n; j++) {
-    util[j] = w->jc[j].binding == TS_LIMIT_COUNT ? NAN : w->jc[j].max_util;
-  }
+  ts_de_metrics_series(d, m, s->tr, s->max_speed);
+  s->pass[b] = ts_de_check(d, m, s->set.budget, s->set.margin, peak, rms, util);
   s->refused[b] = 0;
 }
 
-static void eval_point(worker* w, size_t index, size_t b) {
+// evaluate point `index` into block slot b
+static void eval_point(ts_de_worker* d, size_t index, size_t b) {
+  worker* w = (worker*)d;
   ts_sweep* s = w->s;
   size_t n = (size_t)s->n;
   int na = s->naxes;
@@ -495,7 +426,7 @@ static void eval_point(worker* w, size_t index, size_t b) {
     eval_point_fast(w, v, index, b);
     return;
   }
-  (void)ts_model_assign(w->m, s->base);
+  (void)ts_model_assign(d->m, s->base);
   const ts_traj* tr = s->tr;
   char err[512] = "";
   int refused = 0, speed = -1;
@@ -503,13 +434,13 @@ static void eval_point(worker* w, size_t index, size_t b) {
     const ts_sweep_axis* a = &s->axes[i];
     if (a->is_speed) {
       speed = i;
-    } else if (ts_path_set(w->m, &a->path, v[i]) != TS_OK) {
+    } else if (ts_path_set(d->m, &a->path, v[i]) != TS_OK) {
       snprintf(err, sizeof err, "%s = %.17g is refused", a->path.text, v[i]);
       refused = 1;
     }
   }
   char uerr[400];
-  if (!refused && ts_model_update(w->m, uerr, sizeof uerr) != TS_OK) {
+  if (!refused && ts_model_update(d->m, uerr, sizeof uerr) != TS_OK) {
     snprintf(err, sizeof err, "point %zu: %s", index, uerr);
     refused = 1;
   }
@@ -517,7 +448,7 @@ static void eval_point(worker* w, size_t index, size_t b) {
     // the task held: solved again for this point, seeded from the base design's solution (so
     // that a row does not depend on what this thread solved before)
     ts_task_seed(w->task, s->task_q);
-    if (ts_task_solve(w->task, w->m, &w->ttraj, uerr, sizeof uerr) != TS_OK) {
+    if (ts_task_solve(w->task, d->m, &w->ttraj, uerr, sizeof uerr) != TS_OK) {
       snprintf(err, sizeof err, "point %zu: %s", index, uerr);
       refused = 1;
     } else {
@@ -529,98 +460,43 @@ static void eval_point(worker* w, size_t index, size_t b) {
     tr = w->tr;
   }
   int pass = 0;
-  if (!refused) {
-    // as ts_metrics_traj(), without its allocation
-    const ts_model* m = w->m;
-    ts_metrics_reset(w->acc);
-    double tau[TS_MAX_DOF], terms[TS_TERM_COUNT * TS_MAX_DOF], Md[TS_MAX_DOF];
-    for (size_t k = 0; k < tr->ns; k++) {
-      const double *q = tr->q + k * n, *qd = tr->qd + k * n, *qdd = tr->qdd + k * n;
-      ts_dyn_inverse_ext(m, w->w, s->set.method, tau, terms, q, qd, qdd,
-                         tr->wrench ? tr->wrench + 6 * k : NULL);
-      ts_dyn_mass_diag(m, w->w, Md, q);
-      ts_metrics_add_ext(w->acc, tr->t[k], q, qd, qdd, tau, terms, Md,
-                         tr->wrench ? tr->wrench + 6 * k : NULL);
-    }
-    if (ts_metrics_result(w->acc, w->jm, NULL) != TS_OK) {
-      snprintf(err, sizeof err, "point %zu: the metrics failed", index);
-      refused = 1;
-    } else {
-      pass = ts_check_limits(m, s->set.budget, s->set.margin, w->jm, w->jc);
-      for (size_t j = 0; j < n; j++) {
-        peak[j] = w->jm[j].peak;
-        rms[j] = w->jm[j].rms;
-        util[j] = w->jc[j].binding == TS_LIMIT_COUNT ? NAN : w->jc[j].max_util;
-      }
-    }
+  if (!refused && ts_de_metrics_full(d, s->set.method, tr) != TS_OK) {
+    snprintf(err, sizeof err, "point %zu: the metrics failed", index);
+    refused = 1;
+  } else if (!refused) {
+    pass = ts_de_check(d, d->m, s->set.budget, s->set.margin, peak, rms, util);
   }
   if (refused) {
     for (size_t j = 0; j < n; j++) peak[j] = rms[j] = util[j] = NAN;
     pass = 0;
-    if (w->refused_index == SIZE_MAX) {
-      w->refused_index = index;
-      snprintf(w->err, sizeof w->err, "%s", err);
-    }
+    ts_de_refuse(d, index, err);
   }
   s->pass[b] = pass;
   s->refused[b] = refused;
 }
 
-static void* worker_main(void* arg) {
-  worker* w = arg;
-  ts_sweep* s = w->s;
-  for (size_t b = w->first; b < w->nrows; b += w->stride) {
-    eval_point(w, s->set.shard_k + (w->row0 + b) * s->set.shard_n, b);
-  }
-  return NULL;
+typedef struct sweep_emit {
+  ts_sweep* s;
+  ts_sweep_row_fn fn;
+  void* ctx;
+} sweep_emit;
+
+static int emit_row(void* owner, size_t index, size_t b) {
+  const sweep_emit* e = owner;
+  const ts_sweep* s = e->s;
+  size_t n = (size_t)s->n;
+  ts_sweep_row r = {index,           s->values + b * (size_t)s->naxes,
+                    s->peak + b * n, s->rms + b * n,
+                    s->util + b * n, s->pass[b],
+                    s->refused[b]};
+  return e->fn(e->ctx, &r);
 }
 
 ts_status ts_sweep_run(ts_sweep* s, ts_sweep_row_fn fn, void* ctx, size_t* refused, char* first_err,
                        size_t err_sz) {
   if (!s || !fn) return TS_ERR_USAGE;
-  size_t nref = 0, first_ref = SIZE_MAX, B = s->set.block, n = (size_t)s->n;
-  if (first_err && err_sz) first_err[0] = 0;
-  ts_status st = TS_OK;
-  for (size_t row0 = 0; row0 < s->shard_points && st == TS_OK; row0 += B) {
-    size_t nrows = s->shard_points - row0 < B ? s->shard_points - row0 : B;
-    int T = (size_t)s->nworkers < nrows ? s->nworkers : (int)nrows;
-    for (int i = 0; i < T; i++) {
-      worker* w = &s->workers[i];
-      w->first = (size_t)i;
-      w->stride = (size_t)T;
-      w->nrows = nrows;
-      w->row0 = row0;
-      w->refused_index = SIZE_MAX;
-    }
-    int started = 0;
-    for (int i = 1; i < T; i++, started++) {
-      if (pthread_create(&s->workers[i].thread, NULL, worker_main, &s->workers[i]) != 0) break;
-    }
-    if (started == T - 1) worker_main(&s->workers[0]);
-    for (int i = 1; i <= started; i++) pthread_join(s->workers[i].thread, NULL);
-    if (started != T - 1) return TS_ERR_NOMEM;
-    for (int i = 0; i < T; i++) {
-      const worker* w = &s->workers[i];
-      if (w->refused_index < first_ref) {
-        first_ref = w->refused_index;
-        if (first_err && err_sz) snprintf(first_err, err_sz, "%s", w->err);
-      }
-    }
-    for (size_t b = 0; b < nrows; b++) {
-      ts_sweep_row r = {s->set.shard_k + (row0 + b) * s->set.shard_n,
-                        s->values + b * (size_t)s->naxes,
-                        s->peak + b * n,
-                        s->rms + b * n,
-                        s->util + b * n,
-                        s->pass[b],
-                        s->refused[b]};
-      nref += (size_t)s->refused[b];
-      if (fn(ctx, &r) != 0) {
-        st = TS_ERR_IO;
-        break;
-      }
-    }
-  }
-  if (refused) *refused = nref;
-  return st;
+  sweep_emit e = {s, fn, ctx};
+  return ts_de_run(s->workers, sizeof *s->workers, s->nworkers, s->shard_points, s->set.block,
+                   s->set.shard_k, s->set.shard_n, eval_point, emit_row, &e, s->refused, refused,
+                   first_err, err_sz);
 }

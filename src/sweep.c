@@ -125,7 +125,6 @@ typedef struct worker {
 struct ts_sweep {
   ts_model* base;
   const ts_traj* tr;
-  double* task_q;  // (task) the base design's joint waypoints, every point's IK seeds
   int naxes, n;
   ts_sweep_axis axes[TS_SWEEP_AXIS_MAX];
   ts_sweep_settings set;
@@ -229,7 +228,7 @@ static void worker_free(worker* w) {
 
 void ts_sweep_destroy(ts_sweep* s) {
   if (!s) return;
-  free(s->tau0), free(s->g), free(s->x0), free(s->task_q);
+  free(s->tau0), free(s->g), free(s->x0);
   for (int i = 0; s->workers && i < s->nworkers; i++) worker_free(&s->workers[i]);
   free(s->workers);
   ts_model_destroy(s->base);
@@ -344,12 +343,6 @@ ts_status ts_sweep_create(ts_sweep** out, const ts_model* m, const ts_traj* tr,
         ts_de_err(err, err_sz, "the trajectory given is not the task's for the model");
         st = TS_ERR_USAGE;
       }
-      if (st == TS_OK && i == 0) {
-        size_t nq = (size_t)sp->nw * (size_t)sp->ndof;
-        s->task_q = malloc(nq * sizeof *s->task_q);
-        if (!s->task_q) st = TS_ERR_NOMEM;
-        if (s->task_q) memcpy(s->task_q, ts_task_q(w->task), nq * sizeof *s->task_q);
-      }
     }
     if (st != TS_OK) {
       ts_sweep_destroy(s);
@@ -445,9 +438,9 @@ static void eval_point(ts_de_worker* d, size_t index, size_t b) {
     refused = 1;
   }
   if (!refused && w->task) {
-    // the task held: solved again for this point, seeded from the base design's solution (so
-    // that a row does not depend on what this thread solved before)
-    ts_task_seed(w->task, s->task_q);
+    // the task held: solved again for this point as `traj --model` solves it, from the spec's
+    // seeds (so that a row depends neither on what this thread solved before nor on its order)
+    ts_task_reset(w->task);
     if (ts_task_solve(w->task, d->m, &w->ttraj, uerr, sizeof uerr) != TS_OK) {
       snprintf(err, sizeof err, "point %zu: %s", index, uerr);
       refused = 1;

@@ -192,8 +192,8 @@ TS_API ts_status ts_opt_create(ts_opt** out, const ts_model* m, const ts_traj* t
                                const ts_design* d, const ts_opt_settings* settings, char* err,
                                size_t err_sz);
 // An optimiser that holds a Cartesian task fixed (ik.h): the joint trajectory is solved again for
-// every design by ts_task_solve (each Cartesian waypoint seeded from its own solution for the
-// design evaluated before), run `speed` times faster, and a design for which a pose is
+// every design by ts_task_solve, from the spec's seeds as `traj --model` solves it (ts_task_reset:
+// a design's trajectory depends on nothing evaluated before it), run `speed` times faster, and a design for which a pose is
 // unreachable is refused (it counts as infeasible, as a model the rules refuse does). task's
 // joints must be m's, in m's order; task must outlive the optimiser. Where the profile's duration
 // depends on q (trapezoidal, scurve) an evaluation may allocate a new trajectory.

@@ -81,8 +81,8 @@ typedef struct ts_sweep_settings {
   size_t shard_k, shard_n;  // shard_n = 1 (default): every point
   int fast;                 // 1 (default): use the linear fast path when every axis allows it
   const ts_waypoints* task;  // a Cartesian task (ik.h) held fixed, or NULL: every point solves
-                             // the joint trajectory again (seeded from the base design's
-                             // solution); tr must then be the task solved for m, and the
+                             // the joint trajectory again (from the spec's seeds, as `traj
+                             // --model` does); tr must then be the task solved for m, and the
                              // profile timed (quintic, spline). A point whose pose is unreachable
                              // is refused. With only mass axes the fast path keeps tr. Borrowed.
 } ts_sweep_settings;

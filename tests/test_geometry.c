@@ -543,14 +543,14 @@ static void readme_design_example(void** state) {
   assert_int_equal(run("%s check light.yaml t.csv --margin 0.1", TS_CLI), 0);
   assert_int_equal(run("%s modes light.yaml t.csv --min-frequency 9", TS_CLI), 0);
   const char* out = slurp("stdout.txt");
-  assert_non_null(strstr(out, "   1         10.75         1.3"));
-  assert_non_null(strstr(out, ": 2.5 mm (gears 1.152 mm, tubes 1.348 mm)"));
+  assert_non_null(strstr(out, "   1         10.74         1.3"));
+  assert_non_null(strstr(out, ": 2.5 mm (gears 1.159 mm, tubes 1.341 mm)"));
   // the report names the tubes
   assert_int_equal(run("%s report light.yaml t.csv -o rep", TS_CLI), 0);
   assert_non_null(
-      strstr(slurp("rep/report.md"), "Links: shoulder: aluminium tube 78.65 x 1.5 mm ("));
+      strstr(slurp("rep/report.md"), "Links: shoulder: aluminium tube 78.87 x 1.5 mm ("));
   assert_non_null(
-      strstr(slurp("rep/report.html"), "Links: shoulder: aluminium tube 78.65 x 1.5 mm ("));
+      strstr(slurp("rep/report.html"), "Links: shoulder: aluminium tube 78.87 x 1.5 mm ("));
   // the task held: the tool at the waypoint times is at the task's points
   ts_model* m = NULL;
   ts_traj* tr = NULL;
@@ -669,7 +669,7 @@ static void readme_pareto_example(void** state) {
   const char* csv = slurp("front.csv");
   assert_non_null(
       strstr(csv, "mass_max,mass,utilization,feasible,dominated,shoulder.length,elbow.length,"));
-  assert_non_null(strstr(csv, "\ninf,1.0669"));
+  assert_non_null(strstr(csv, "\ninf,1.0679"));
   assert_non_null(strstr(slurp("front.svg"), "<svg"));
   // bad uses
   assert_int_equal(

@@ -445,6 +445,10 @@ int ts_cmd_montecarlo(int argc, char** argv) {
       goto done;
     }
     snprintf(N.var[i], TS_PATH_MAX, "%s", vars[i].path.text);
+    if (vars[i].path.rule) {
+      fprintf(stderr, "torquesize: warning: --vary %s: %s\n", vars[i].path.text,
+              vars[i].path.rule);
+    }
   }
   N.nv = nvary;
   N.n = m->n;

@@ -762,6 +762,80 @@ static void add_paths_and_spellings(void** state) {
                          "trajectory CSV: write its trajectory first"));
 }
 
+// a task that leaves a joint free (a planar 3R arm given tool positions only): every command warns
+// with the waypoint, and the optimiser's verdict and tables are what traj and check give for its
+// optimum, bit for bit (each design is solved from the spec's seeds)
+static void redundant_task(void** state) {
+  (void)state;
+  write_file(
+      "arm3.yaml",
+      "name: arm3\n"
+      "gravity: [0.0, -9.81, 0.0]\n"
+      "joints:\n"
+      "  - name: shoulder\n"
+      "    type: revolute\n"
+      "    dh: {a: 0.6, alpha: 0.0, d: 0.0, theta: 0.0}\n"
+      "    link:\n"
+      "      tube: {outer_diameter: 0.07, wall: 0.003, material: aluminium}\n"
+      "    gear: {type: strain_wave, ratio: 100, stiffness: 57000, mass: 2.1, input_inertia: "
+      "1.07e-4}\n"
+      "    actuator: {peak: 204, continuous: 87, max_speed: 5.86}\n"
+      "  - name: elbow\n"
+      "    type: revolute\n"
+      "    dh: {a: 0.5, alpha: 0.0, d: 0.0, theta: 0.0}\n"
+      "    link:\n"
+      "      tube: {outer_diameter: 0.05, wall: 0.003, material: aluminium}\n"
+      "      add: [{mass: 0.4, com: [-0.25, 0, 0.03], inertia: [2e-4, 2e-4, 2e-4, 0, 0, 0]}]\n"
+      "    gear: {type: strain_wave, ratio: 100, stiffness: 16000, mass: 1.0, input_inertia: "
+      "1.93e-5}\n"
+      "    actuator: {peak: 70, continuous: 31, max_speed: 7.64}\n"
+      "  - name: wrist\n"
+      "    type: revolute\n"
+      "    dh: {a: 0.15, alpha: 0.0, d: 0.0, theta: 0.0}\n"
+      "    link:\n"
+      "      tube: {outer_diameter: 0.04, wall: 0.002, material: carbon}\n"
+      "    gear: {type: strain_wave, ratio: 100, stiffness: 5400, mass: 0.5, input_inertia: 5e-6}\n"
+      "    actuator: {peak: 30, continuous: 12, max_speed: 7.64}\n"
+      "payload: {mass: 3.0}\n");
+  write_file("task3.yaml",
+             "joints: [shoulder, elbow, wrist]\n"
+             "rate: 200\n"
+             "profile: quintic\n"
+             "seed: [0.5, -1.5, 0.5]\n"
+             "waypoints:\n"
+             "  - {t: 0.0, xyz: [0.8, 0.3, 0]}\n"
+             "  - {t: 1.0, xyz: [0.9, -0.4, 0]}\n"
+             "  - {t: 1.5, xyz: [0.9, -0.4, 0]}\n"
+             "  - {t: 2.5, xyz: [0.8, 0.3, 0]}\n"
+             "  - {t: 3.0, xyz: [0.8, 0.3, 0]}\n");
+  write_file("d.yaml",
+             "variables:\n"
+             "  - {path: shoulder.length, min: 0.5, max: 0.8}\n"
+             "  - {path: elbow.wall, min: 0.0015, max: 0.005}\n"
+             "objective: min_max_utilization\n"
+             "constraints: {margin: 0.1, deflection_max: 0.004}\n"
+             "max_evaluations: 40\n");
+  assert_int_equal(run("%s traj task3.yaml --model arm3.yaml -o t0.csv", TS_CLI), 0);
+  assert_non_null(strstr(slurp("stderr.txt"),
+                         "task3.yaml:6:5: warning: waypoint 1 leaves 1 joint "
+                         "free"));
+  assert_int_equal(
+      run("%s optimize arm3.yaml task3.yaml --design d.yaml -o o.yaml --json o.json", TS_CLI), 0);
+  char* js = strdup(slurp("o.json"));
+  assert_non_null(strstr(js, "\"status\": \"feasible\""));
+  assert_non_null(strstr(js, "\"violated\": []"));
+  assert_int_equal(run("%s traj task3.yaml --model o.yaml -o t.csv", TS_CLI), 0);
+  assert_int_equal(run("%s check o.yaml t.csv --margin 0.1 --json c.json", TS_CLI), 0);
+  // the first joint's peak in both JSONs (the optimiser's "joints" array is check's)
+  const char* c = slurp("c.json");
+  const char* a = strstr(strstr(js, "\"joints\""), "\"peak\":");
+  const char* b = strstr(strstr(c, "\"joints\""), "\"peak\":");
+  assert_non_null(a);
+  assert_non_null(b);
+  assert_close(strtod(a + 7, NULL), strtod(b + 7, NULL), 1e-12);
+  free(js);
+}
+
 static const struct CMUnitTest tests[] = {
     cmocka_unit_test(tube_mass_and_inertia),
     cmocka_unit_test(tube_solid_bar_and_custom_material),
@@ -781,6 +855,7 @@ static const struct CMUnitTest tests[] = {
     cmocka_unit_test_setup_teardown(sweep_holds_the_task, setup, teardown),
     cmocka_unit_test_setup_teardown(readme_pareto_example, setup, teardown),
     cmocka_unit_test_setup_teardown(add_paths_and_spellings, setup, teardown),
+    cmocka_unit_test_setup_teardown(redundant_task, setup, teardown),
 };
 
 TS_TEST_MAIN(tests)

@@ -37,30 +37,31 @@ case "${1:-demo}" in
     model=data/puma560.yaml
     traj=trajectories/puma560_pick_place.csv
     echo "== PUMA 560 pick-and-place cycle: torques, every term, and the check against its limits"
-    ./build/torquesize torque "$model" "$traj" --terms -o "$out/puma560_torque.csv" 2>/dev/null
-    ./build/torquesize check "$model" "$traj" --margin 0.1 --find-speed --json "$out/check.json" 2>/dev/null || true
+    ./build/torquesize torque "$model" "$traj" --terms -o "$out/puma560_torque.csv"
+    ./build/torquesize check "$model" "$traj" --margin 0.1 --find-speed --json "$out/check.json" || true
     echo "== actuator selection report from data/actuators/cobot_joints.csv"
     ./build/torquesize report "$model" "$traj" --catalog data/actuators/cobot_joints.csv \
-      --margin 0.1 -o "$out/report" 2>/dev/null
+      --margin 0.1 -o "$out/report"
     echo "== UR5e pick-and-place with the drive trains of data/ur5e_drives.yaml: every gear, bearing, motor and drive"
     ./build/torquesize check data/ur5e.yaml trajectories/ur5e_pick_place.csv \
-      --actuators data/ur5e_drives.yaml --margin 0.1 --json "$out/ur5e_check.json" 2>/dev/null || true
+      --actuators data/ur5e_drives.yaml --margin 0.1 --json "$out/ur5e_check.json" || true
     echo "== emergency stops (category 0) from every sample of the UR5e cycle: stopping time, distance, gear torque"
     ./build/torquesize stop data/ur5e.yaml trajectories/ur5e_pick_place.csv \
-      --actuators data/ur5e_drives.yaml --json "$out/ur5e_stop.json" 2>/dev/null || true
+      --actuators data/ur5e_drives.yaml --json "$out/ur5e_stop.json" || true
     echo "== a gear and a motor per UR5e joint from data/gears and data/motors, and the selection report"
     ./build/torquesize report data/ur5e.urdf trajectories/ur5e_pick_place.csv \
       --actuators data/ur5e_drives.yaml --gears data/gears --motors data/motors --margin 0.1 \
-      -o "$out/ur5e_report" 2>/dev/null || true
+      -o "$out/ur5e_report" || true
     echo "torques: $out/puma560_torque.csv; checks: $out/check.json, $out/ur5e_check.json, stops: $out/ur5e_stop.json; open $out/report/report.html and $out/ur5e_report/report.html"
     ;;
   test)
-    cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
+    # TS_BUILD_TESTS given: a demo run before leaves it OFF in build/'s cache
+    cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DTS_BUILD_TESTS=ON >/dev/null
     cmake --build build -j "$jobs"
-    (cd build && ctest --output-on-failure -j "$jobs")
-    cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DTS_SANITIZE=ON >/dev/null
+    (cd build && ctest --output-on-failure --no-tests=error -j "$jobs")
+    cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DTS_SANITIZE=ON -DTS_BUILD_TESTS=ON >/dev/null
     cmake --build build-asan -j "$jobs"
-    (cd build-asan && ctest --output-on-failure -j "$jobs")
+    (cd build-asan && ctest --output-on-failure --no-tests=error -j "$jobs")
     sh tests/valgrind.sh build
     # every fuzz harness for a short, bounded time on its corpus (tests/fuzz/README in run.sh)
     FUZZ_JOBS="$jobs" sh tests/fuzz/run.sh 20 build-fuzz

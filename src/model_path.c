@@ -95,6 +95,13 @@ static const char k_rule_mass[] =
     "the link is given by mass, com and inertia: its inertia scales with its mass";
 static const char k_rule_payload[] = "the payload's inertia scales with its mass";
 
+static int all_zero(const double* v, int k) {
+  for (int i = 0; i < k; i++) {
+    if (v[i] != 0) return 0;
+  }
+  return 1;
+}
+
 static const char* kin_name(ts_kin_type k) {
   return k == TS_KIN_DH ? "dh" : k == TS_KIN_MDH ? "mdh" : "origin";
 }
@@ -236,8 +243,8 @@ static ts_status resolve_field(ts_path* p, const ts_model* m, const ts_joint* j,
                    j->name);
     }
   }
-  if (hit->flags & F_PAYLOAD) p->rule = k_rule_payload;
-  (void)m;
+  // (no inertia, nothing to scale: no rule to name)
+  if ((hit->flags & F_PAYLOAD) && !all_zero(m->payload.inertia, 6)) p->rule = k_rule_payload;
   p->offset = hit->off + (size_t)(want >= 1 ? idx[0] : 0) * (hit->dim1 ? 2 : 1) * sizeof(double) +
               (size_t)(want == 2 ? idx[1] : 0) * sizeof(double);
   p->angle =
@@ -332,7 +339,7 @@ ts_status ts_path_parse(ts_path* out, const ts_model* m, const char* path, char*
     }
     out->kind = TS_PATH_MASS;
     out->offset = JOFF(link.mass);
-    out->rule = j->shape == TS_SHAPE_NONE ? k_rule_mass : NULL;
+    out->rule = j->shape == TS_SHAPE_NONE && !all_zero(j->link.inertia, 6) ? k_rule_mass : NULL;
     return TS_OK;
   }
   // a mounted body's mass or COM: add[k].mass, add[k].com[i]

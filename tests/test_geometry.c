@@ -631,9 +631,8 @@ static void scaling_rules_warn(void** state) {
   assert_non_null(strstr(err,
                          "d.yaml:2:12: warning: shoulder_lift_joint.mass: the link is given "
                          "by mass, com and inertia: its inertia scales with its mass"));
-  assert_non_null(strstr(err,
-                         "d.yaml:3:12: warning: payload.mass: the payload's inertia scales "
-                         "with its mass"));
+  // the UR5e has no payload inertia: nothing to scale, no warning
+  assert_null(strstr(err, "payload.mass: the payload's inertia"));
   assert_int_equal(
       run("%s sweep %s/data/planar2r_point.yaml %s/trajectories/planar2r_pick_place.csv "
           "--vary shoulder.length=0.8:1.0:0.2 -o s.csv",

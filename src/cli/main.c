@@ -2,6 +2,7 @@
 #define _POSIX_C_SOURCE 200809L  // _exit
 #include <errno.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 
@@ -64,6 +65,40 @@ static int finish(int rc) {
   return rc;
 }
 
+// "--name=value" as the two arguments "--name" "value" (every command's options take both forms);
+// the names are copied into names (freed by the caller), the values point into argv
+static char** split_equals(int argc, char** argv, int* out_argc, char** names) {
+  char** v = calloc((size_t)argc * 2 + 1, sizeof *v);
+  if (!v) return NULL;
+  int k = 0;
+  for (int i = 0; i < argc; i++) {
+    const char* a = argv[i];
+    const char* eq = i >= 2 && a[0] == '-' && a[1] == '-' && a[2] ? strchr(a, '=') : NULL;
+    int plain = eq != NULL;
+    for (const char* c = a + 2; plain && c < eq; c++) {
+      plain = (*c >= 'a' && *c <= 'z') || (*c >= '0' && *c <= '9') || *c == '-';
+    }
+    if (plain && eq > a + 2) {
+      size_t n = (size_t)(eq - a);
+      char* name = malloc(n + 1);
+      if (!name) {
+        free(v);
+        return NULL;
+      }
+      memcpy(name, a, n);
+      name[n] = 0;
+      names[i] = name;
+      v[k++] = name;
+      v[k++] = (char*)(eq + 1);
+    } else {
+      v[k++] = argv[i];
+    }
+  }
+  v[k] = NULL;
+  *out_argc = k;
+  return v;
+}
+
 int main(int argc, char** argv) {
   if (argc < 2) {
     ts_cli_error("missing COMMAND");
@@ -89,10 +124,21 @@ int main(int argc, char** argv) {
       {"traj", ts_cmd_traj},     {"sweep", ts_cmd_sweep},           {"convert", ts_cmd_convert},
       {"modes", ts_cmd_modes},   {"simulate", ts_cmd_simulate},     {"stop", ts_cmd_stop},
       {"worst", ts_cmd_worst},   {"montecarlo", ts_cmd_montecarlo}, {"reach", ts_cmd_reach}};
+  char** names = calloc((size_t)argc, sizeof *names);
+  int ac = 0;
+  char** av = names ? split_equals(argc, argv, &ac, names) : NULL;
+  if (!av) {
+    free(names);
+    ts_cli_error("out of memory");
+    return TS_EXIT_INTERNAL;
+  }
   int rc = -1;
   for (size_t i = 0; i < sizeof cmds / sizeof cmds[0] && rc < 0; i++) {
-    if (strcmp(cmd, cmds[i].name) == 0) rc = cmds[i].run(argc - 1, argv + 1);
+    if (strcmp(cmd, cmds[i].name) == 0) rc = cmds[i].run(ac - 1, av + 1);
   }
+  for (int i = 0; i < argc; i++) free(names[i]);
+  free(names);
+  free(av);
   if (rc < 0) {
     ts_cli_error("unknown command '%s'\n%s", cmd, usage);
     return TS_EXIT_INPUT;

@@ -261,7 +261,7 @@ int ts_cli_take_repeated(int argc, char** argv, const char* opt, const char* for
   for (int i = 0; i < argc; i++) {
     if (i > 0 && strcmp(argv[i], opt) == 0) {
       if (i + 1 >= argc || !argv[i + 1][0]) {
-        ts_cli_error("%s needs a value %s\n%s", opt, form, usage);
+        ts_cli_error("%s needs a value %s\n%s", opt, form, ts_cli_help_hint(usage));
         free(v), free(r);
         return TS_EXIT_INPUT;
       }
@@ -382,7 +382,7 @@ int ts_cli_parse(int argc, char** argv, const ts_cli_spec* spec, ts_cli_common* 
     for (const ts_cli_valued* v = spec->valued; v && v->name && !taken; v++) {
       if (strcmp(a, v->name) != 0) continue;
       if (i + 1 >= argc || !argv[i + 1][0]) {
-        ts_cli_error("%s needs a value\n%s", a, spec->usage);
+        ts_cli_error("%s needs a value\n%s", a, ts_cli_help_hint(spec->usage));
         return 1;
       }
       *v->value = argv[++i];
@@ -393,17 +393,17 @@ int ts_cli_parse(int argc, char** argv, const ts_cli_spec* spec, ts_cli_common* 
     }
     if (taken) continue;
     if (a[0] == '-' && a[1] != 0) {
-      ts_cli_error("unknown option '%s'\n%s", a, spec->usage);
+      ts_cli_error("unknown option '%s'\n%s", a, ts_cli_help_hint(spec->usage));
       return 1;
     }
     if (npos == spec->n_positional) {
-      ts_cli_error("unexpected argument '%s'\n%s", a, spec->usage);
+      ts_cli_error("unexpected argument '%s'\n%s", a, ts_cli_help_hint(spec->usage));
       return 1;
     }
     spec->positional[npos++] = a;
   }
   if (npos < spec->n_positional) {
-    ts_cli_error("%s\n%s", spec->what, spec->usage);
+    ts_cli_error("%s\n%s", spec->what, ts_cli_help_hint(spec->usage));
     return 1;
   }
   if (c && c->load.actuators && strcmp(c->load.actuators, "-") == 0) {
@@ -441,4 +441,20 @@ double ts_cli_round_down(double x, int digits) {
   snprintf(buf, sizeof buf, "%.*g", digits, r);
   if (strtod(buf, NULL) > x) r -= p;
   return r;
+}
+
+const char* ts_cli_help_hint(const char* usage) {
+  static char hint[96];
+  const char* at = usage ? strstr(usage, "torquesize ") : NULL;
+  size_t n = 0;
+  if (at) {
+    at += strlen("torquesize ");
+    while (at[n] && at[n] != ' ' && at[n] != '\n' && n < 32) n++;
+  }
+  if (n > 0) {
+    snprintf(hint, sizeof hint, "see 'torquesize %.*s --help'", (int)n, at);
+  } else {
+    snprintf(hint, sizeof hint, "see 'torquesize --help'");
+  }
+  return hint;
 }

@@ -137,4 +137,8 @@ typedef struct ts_cli_spec {
 // after a message).
 int ts_cli_parse(int argc, char** argv, const ts_cli_spec* spec, ts_cli_common* c, int* exit_code);
 
+// "see `torquesize CMD --help`" for a command's usage text ("usage: torquesize CMD ..."): what a
+// usage error prints under its one line, instead of the whole help. A static buffer.
+const char* ts_cli_help_hint(const char* usage);
+
 #endif  // TS_CLI_UTIL_H

@@ -538,7 +538,7 @@ int ts_cmd_bench(int argc, char** argv) {
       }
       mjcf = argv[++i];
     } else if (a[0] == '-') {
-      ts_cli_error("unknown option '%s'\n%s", a, usage);
+      ts_cli_error("unknown option '%s'\n%s", a, ts_cli_help_hint(usage));
       return TS_EXIT_INPUT;
     } else if (nm < 64) {
       models[nm++] = a;

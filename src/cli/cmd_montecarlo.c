@@ -258,7 +258,7 @@ static int cmd_merge(int argc, char** argv) {
     } else if (strcmp(argv[i], "--json") == 0) {
       json = 1;
     } else if (argv[i][0] == '-' && argv[i][1]) {
-      ts_cli_error("montecarlo --merge: unknown option '%s'\n%s", argv[i], usage);
+      ts_cli_error("montecarlo --merge: unknown option '%s'\n%s", argv[i], ts_cli_help_hint(usage));
       free(files);
       return TS_EXIT_INPUT;
     } else {
@@ -266,7 +266,7 @@ static int cmd_merge(int argc, char** argv) {
     }
   }
   if (nfiles == 0) {
-    ts_cli_error("montecarlo --merge needs the CSV files\n%s", usage);
+    ts_cli_error("montecarlo --merge needs the CSV files\n%s", ts_cli_help_hint(usage));
     free(files);
     return TS_EXIT_INPUT;
   }
@@ -391,7 +391,7 @@ int ts_cmd_montecarlo(int argc, char** argv) {
   if (nvary == 0 || nvary > TS_MC_VAR_MAX) {
     free(vary);
     ts_cli_error("montecarlo needs 1 to %d --vary PATH=normal(MEAN,SD)|uniform(LO,HI)\n%s",
-                 TS_MC_VAR_MAX, usage);
+                 TS_MC_VAR_MAX, ts_cli_help_hint(usage));
     return TS_EXIT_INPUT;
   }
   ts_mc_settings set = ts_mc_default_settings();
@@ -446,8 +446,7 @@ int ts_cmd_montecarlo(int argc, char** argv) {
     }
     snprintf(N.var[i], TS_PATH_MAX, "%s", vars[i].path.text);
     if (vars[i].path.rule) {
-      fprintf(stderr, "torquesize: warning: --vary %s: %s\n", vars[i].path.text,
-              vars[i].path.rule);
+      fprintf(stderr, "torquesize: warning: --vary %s: %s\n", vars[i].path.text, vars[i].path.rule);
     }
   }
   N.nv = nvary;

@@ -375,7 +375,7 @@ int ts_cmd_optimize(int argc, char** argv) {
   if (ts_cli_parse(argc, argv, &spec, &o, &rc)) return rc;
   const char *model_path = pos[0], *traj_path = pos[1];
   if (!design_path) {
-    ts_cli_error("optimize needs MODEL, TRAJ and --design YAML\n%s", usage);
+    ts_cli_error("optimize needs MODEL, TRAJ and --design YAML\n%s", ts_cli_help_hint(usage));
     return TS_EXIT_INPUT;
   }
   int points = 7;

@@ -381,11 +381,13 @@ int ts_cmd_select(int argc, char** argv) {
   const char *model_path = pos[0], *traj_path = pos[1];
   int parts_mode = gears_path || motors_path;
   if (parts_mode && (!gears_path || !motors_path || cat_path)) {
-    ts_cli_error("select takes --gears and --motors together, without --catalog\n%s", usage);
+    ts_cli_error("select takes --gears and --motors together, without --catalog\n%s",
+                 ts_cli_help_hint(usage));
     return TS_EXIT_INPUT;
   }
   if (!parts_mode && !cat_path) {
-    ts_cli_error("select needs MODEL, TRAJ and --catalog CSV (or --gears and --motors)\n%s", usage);
+    ts_cli_error("select needs MODEL, TRAJ and --catalog CSV (or --gears and --motors)\n%s",
+                 ts_cli_help_hint(usage));
     return TS_EXIT_INPUT;
   }
   if (!parts_mode && o.by == TS_SELECT_INERTIA) {

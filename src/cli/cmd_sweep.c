@@ -203,7 +203,8 @@ int ts_cmd_sweep(int argc, char** argv) {
   }
   if (nvary == 0) {
     free(vary);
-    ts_cli_error("sweep needs at least one --vary PATH=START:STOP:STEP\n%s", usage);
+    ts_cli_error("sweep needs at least one --vary PATH=START:STOP:STEP\n%s",
+                 ts_cli_help_hint(usage));
     return TS_EXIT_INPUT;
   }
   if (nvary + (speed_vary != NULL) > TS_SWEEP_AXIS_MAX) {

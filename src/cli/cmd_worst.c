@@ -195,7 +195,7 @@ int ts_cmd_worst(int argc, char** argv) {
       continue;
     }
     if (L->given) {
-      ts_cli_error("%s given twice\n%s", L->name, usage);
+      ts_cli_error("%s given twice\n%s", L->name, ts_cli_help_hint(usage));
       free(rest);
       return TS_EXIT_INPUT;
     }
@@ -207,7 +207,7 @@ int ts_cmd_worst(int argc, char** argv) {
       i++;
     }
     if (L->count == 0) {
-      ts_cli_error("%s needs one or more numbers\n%s", L->name, usage);
+      ts_cli_error("%s needs one or more numbers\n%s", L->name, ts_cli_help_hint(usage));
       free(rest);
       return TS_EXIT_INPUT;
     }

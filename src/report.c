@@ -48,6 +48,15 @@ static const char* effort_symbol(const ts_joint* j) {
 
 // one sentence on the links made as tubes and the bodies mounted on links, or 0 when there are
 // none: "Links: shoulder: aluminium tube 80 x 4 mm (2.579 kg, E I = 47.64 kN m²); ..."
+// how many limits the check had to test (0: the model sets none)
+static int count_limits(const ts_model* m, const ts_check_result* r) {
+  int k = 0;
+  for (int i = 0; i < m->n; i++) {
+    for (int l = 0; l < TS_LIMIT_COUNT; l++) k += !isnan(r->check[i].limit[l]);
+  }
+  return k;
+}
+
 static int link_geometry(char* out, size_t sz, const ts_model* m) {
   size_t n = 0;
   int any = 0;
@@ -470,7 +479,7 @@ static const char* css =
     ".sub{color:#57606a;margin:0 0 18px}"
     ".verdict{display:inline-block;font-weight:600;padding:6px 14px;border-radius:6px;"
     "margin:6px 0 12px}.pass{background:#dafbe1;color:#116329}"
-    ".fail{background:#ffebe9;color:#a40e26}"
+    ".fail{background:#ffebe9;color:#a40e26}.none{background:#eaeef2;color:#424a53}"
     "table{border-collapse:collapse;width:100%;font-size:14px;margin:8px 0 16px;display:block;"
     "overflow-x:auto}"
     "th,td{padding:6px 8px;border-bottom:1px solid #e6e9ed;text-align:right;"
@@ -935,8 +944,14 @@ static void write_html(rep* R, FILE* f, ts_status* st) {
       worst = i;
     }
   }
-  fprintf(f, "<div class=\"verdict %s\">%s", r->pass ? "pass" : "fail",
-          r->pass ? "PASS: every limit holds" : "FAIL: a limit is exceeded");
+  int limits = count_limits(m, r);
+  fprintf(f, "<div class=\"verdict %s\">%s",
+          !limits   ? "none"
+          : r->pass ? "pass"
+                    : "fail",
+          !limits   ? "NO LIMITS: the model sets none, so nothing was checked"
+          : r->pass ? "PASS: every limit holds"
+                    : "FAIL: a limit is exceeded");
   if (worst >= 0) {
     fputs(" &middot; closest to its limit: ", f);
     html_text(f, m->joints[worst].name);
@@ -1163,7 +1178,10 @@ static void write_md(rep* R, FILE* f) {
   if (src[0]) fprintf(f, "Limits: %s.\n\n", src);
   budget_sentence(r, src, sizeof src);
   if (src[0]) fprintf(f, "%s\n\n", src);
-  fprintf(f, "**%s**\n\n", r->pass ? "PASS: every limit holds" : "FAIL: a limit is exceeded");
+  fprintf(f, "**%s**\n\n",
+          !count_limits(m, r) ? "NO LIMITS: the model sets none, so nothing was checked"
+          : r->pass           ? "PASS: every limit holds"
+                              : "FAIL: a limit is exceeded");
   if (!isnan(r->max_speed_factor)) {
     fprintf(f,
             "Fastest: every limit holds up to %.4g times the speed (%s); a cycle of %.4g s "

@@ -909,6 +909,34 @@ static void cli_bundled_examples(void** state) {
   }
 }
 
+// a model that sets no limit is not a PASS: check and report say nothing was checked (exit 0,
+// with a warning); a usage error is one line and a pointer to the help; --name=value works
+static void cli_no_limits_and_habits(void** state) {
+  (void)state;
+  write_file("nolim.yaml",
+             "joints:\n  - {name: pivot, type: revolute, dh: {a: 0.5}, link: {shape: point, "
+             "mass: 1}}\n");
+  assert_int_equal(
+      run("%s check nolim.yaml %s/trajectories/pendulum_swing.csv", TS_CLI, TS_SOURCE_DIR), 0);
+  assert_contains(slurp("stdout.txt"), "NO LIMITS: the model sets none");
+  assert_null(strstr(slurp("stdout.txt"), "PASS"));
+  assert_contains(slurp("stderr.txt"), "warning: nolim sets no limit: nothing was checked");
+  assert_int_equal(
+      run("%s report nolim.yaml %s/trajectories/pendulum_swing.csv -o r", TS_CLI, TS_SOURCE_DIR),
+      0);
+  assert_contains(slurp("stdout.txt"), "NO LIMITS (nothing was checked)");
+  assert_contains(slurp("r/report.html"), "class=\"verdict none\"");
+  assert_int_equal(run("%s check nolim.yaml --bogus", TS_CLI), 2);
+  const char* e = slurp("stderr.txt");
+  assert_contains(e, "unknown option '--bogus'\nsee 'torquesize check --help'\n");
+  assert_null(strstr(e, "usage:"));
+  assert_int_equal(run("%s check %s/data/puma560.yaml %s/trajectories/puma560_pick_place.csv "
+                       "--margin=0.1",
+                       TS_CLI, TS_SOURCE_DIR, TS_SOURCE_DIR),
+                   0);
+  assert_contains(slurp("stdout.txt"), "PASS: every limit holds with margin 0.1");
+}
+
 static const struct CMUnitTest tests[] = {
     cmocka_unit_test_setup_teardown(cli_version_and_help, setup, teardown),
     cmocka_unit_test_setup_teardown(cli_torque_matches_kdl, setup, teardown),
@@ -930,6 +958,7 @@ static const struct CMUnitTest tests[] = {
     cmocka_unit_test_setup_teardown(cli_output_full_disk_and_read_only, setup, teardown),
     cmocka_unit_test_setup_teardown(cli_stdout_full, setup, teardown),
     cmocka_unit_test_setup_teardown(cli_usage_errors, setup, teardown),
+    cmocka_unit_test_setup_teardown(cli_no_limits_and_habits, setup, teardown),
     cmocka_unit_test_setup_teardown(cli_bundled_examples, setup, teardown),
 };
 

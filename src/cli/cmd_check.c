@@ -123,7 +123,16 @@ static void print_table(const ts_check_result* r) {
   for (int i = 0; i < m->n; i++) {
     for (int k = 0; k < TS_LIMIT_COUNT; k++) failed += !r->check[i].pass[k];
   }
-  if (r->pass) {
+  int limits = 0;
+  for (int i = 0; i < m->n; i++) {
+    for (int k = 0; k < TS_LIMIT_COUNT; k++) limits += !isnan(r->check[i].limit[k]);
+  }
+  if (limits == 0) {
+    printf(
+        "NO LIMITS: the model sets none (actuator peak, continuous, max_speed, envelope, or a "
+        "drive-train rating), so nothing was checked\n");
+    fprintf(stderr, "torquesize: warning: %s sets no limit: nothing was checked\n", m->name);
+  } else if (r->pass) {
     printf("PASS: every limit holds with margin %g\n", r->margin);
   } else {
     printf("FAIL: %d limit%s exceeded (margin %g):", failed, failed == 1 ? "" : "s", r->margin);

@@ -279,8 +279,15 @@ int ts_cmd_report(int argc, char** argv) {
     goto done;
   }
   int ok = pass && (!cat || sel.all_fit) && (!input || psel.all_fit);
+  int limits = 0;
+  for (int i = 0; i < m->n; i++) {
+    for (int k = 0; k < TS_LIMIT_COUNT; k++) limits += !isnan(jc[i].limit[k]);
+  }
   printf("%s: %s/report.html, %s/report.md, %s/report.json\n",
-         ok ? "PASS" : (pass ? "FAIL (no actuator selection holds)" : "FAIL"), dir, dir, dir);
+         !limits && !cat && !input ? "NO LIMITS (nothing was checked)"
+         : ok                      ? "PASS"
+                                   : (pass ? "FAIL (no actuator selection holds)" : "FAIL"),
+         dir, dir, dir);
   rc = ok ? TS_EXIT_OK : TS_EXIT_LIMIT;
 done:
   free(tau), free(terms), free(jm), free(jc), free(stop_w);

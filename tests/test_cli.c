@@ -921,6 +921,10 @@ static void cli_no_limits_and_habits(void** state) {
   assert_contains(slurp("stdout.txt"), "NO LIMITS: the model sets none");
   assert_null(strstr(slurp("stdout.txt"), "PASS"));
   assert_contains(slurp("stderr.txt"), "warning: nolim sets no limit: nothing was checked");
+  assert_int_equal(run("%s check nolim.yaml %s/trajectories/pendulum_swing.csv --find-speed",
+                       TS_CLI, TS_SOURCE_DIR),
+                   0);
+  assert_contains(slurp("stdout.txt"), "fastest: the model sets no limit, so no speed is too fast");
   assert_int_equal(
       run("%s report nolim.yaml %s/trajectories/pendulum_swing.csv -o r", TS_CLI, TS_SOURCE_DIR),
       0);

@@ -465,7 +465,13 @@ int ts_cmd_check(int argc, char** argv) {
   if (baseline) print_baseline(&res, baseline, baseline_path);
   if (find_speed && !json_stdout) {
     if (isnan(max_factor)) {
-      if (pass) {
+      int limits = 0;
+      for (int i = 0; i < m->n; i++) {
+        for (int k = 0; k < TS_LIMIT_COUNT; k++) limits += !isnan(jc[i].limit[k]);
+      }
+      if (!limits) {
+        printf("fastest: the model sets no limit, so no speed is too fast (nothing was checked)\n");
+      } else if (pass) {
         printf("fastest: no speed factor in [2^-30, 2^30] makes a limit fail\n");
       } else {
         // the search found no factor that passes: name what fails even at the slowest

@@ -51,6 +51,22 @@ ts_status ts_sweep_range_parse(ts_sweep_axis* a, const char* range, char* err, s
   a->stop = stop;
   a->step = step;
   a->count = (size_t)floor(span + SWEEP_TOL) + 1;
+  // the decimals of START and STEP as written (STOP only ends the range)
+  a->decimals = 0;
+  const char* fields[2] = {range, NULL};
+  const char* c2 = strchr(range, ':');
+  fields[1] = c2 ? strchr(c2 + 1, ':') : NULL;
+  for (int k = 0; k < 2; k++) {
+    const char* f = fields[k] ? fields[k] + (k ? 1 : 0) : NULL;
+    size_t len = f ? strcspn(f, ":") : 0;
+    const char* dot = f ? memchr(f, '.', len) : NULL;
+    if (f && (memchr(f, 'e', len) || memchr(f, 'E', len))) a->decimals = -1;
+    if (dot && a->decimals >= 0) {
+      int d = (int)(len - (size_t)(dot - f) - 1);
+      if (d > a->decimals) a->decimals = d;
+    }
+  }
+  if (a->decimals > 15) a->decimals = -1;
   return TS_OK;
 }
 
@@ -107,6 +123,11 @@ ts_status ts_sweep_speed_parse(ts_sweep_axis* a, const char* range, char* err, s
 double ts_sweep_axis_value(const ts_sweep_axis* a, size_t i) {
   double v = a->start + (double)i * a->step;
   if (i + 1 == a->count && fabs(v - a->stop) <= SWEEP_TOL * fabs(a->step)) v = a->stop;
+  if (a->decimals >= 0) {
+    // to the decimals the range was written with, where that is only rounding's correction
+    double scale = pow(10.0, a->decimals), r = round(v * scale) / scale;
+    if (fabs(r - v) <= 1e-9 * fabs(a->step)) v = r;
+  }
   return v;
 }
 

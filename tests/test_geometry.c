@@ -668,6 +668,9 @@ static void sweep_holds_the_task(void** state) {
   assert_int_equal(run("cmp s1.csv s2.csv"), 0);
   char* tab = strdup(slurp("s1.csv"));  // slurp's buffer is reused
   assert_non_null(strstr(tab, "\n0.7,0.5,nan,nan,nan,nan,nan,nan,0\n"));
+  // the values as the range was written: 0.8, not 0.7999999999999999
+  assert_non_null(strstr(tab, "\n0.8,0.6,"));
+  assert_null(strstr(tab, "99999"));
   // the design (0.9, 0.6) by hand: its model, its task, check
   assert_int_equal(run("sed 's/a: 1.0,/a: 0.9,/; s/a: 0.8,/a: 0.6,/' %s/data/planar2r_tube.yaml > "
                        "m.yaml && %s traj %s/trajectories/planar2r_tube_task.yaml --model m.yaml "

@@ -55,6 +55,9 @@ typedef struct ts_sweep_axis {
   ts_path path;  // the model path (is_speed = 0); path.text is "speed" for the speed axis
   double start, stop, step;
   size_t count;  // number of values, >= 1
+  int decimals;  // digits after the point of START and STEP as written, the most of the two:
+                 // the values start + i step are rounded to them (0.35, not 0.35009999999999997);
+                 // -1 (no rounding) when either has an exponent or more than 15
 } ts_sweep_axis;
 
 // Parse "START:STOP:STEP" into a (the path is left as it is; count is set). TS_ERR_INPUT with a
@@ -73,13 +76,13 @@ TS_API ts_status ts_sweep_speed_parse(ts_sweep_axis* a, const char* range, char*
 TS_API double ts_sweep_axis_value(const ts_sweep_axis* a, size_t i);
 
 typedef struct ts_sweep_settings {
-  ts_method method;         // TS_METHOD_LE by default
-  const ts_budget* budget;  // may be NULL; borrowed
-  double margin;            // 0 by default; in (-inf, 1)
-  int threads;              // 0: every online core (sysconf)
-  size_t block;             // points per block; 0: 256
-  size_t shard_k, shard_n;  // shard_n = 1 (default): every point
-  int fast;                 // 1 (default): use the linear fast path when every axis allows it
+  ts_method method;          // TS_METHOD_LE by default
+  const ts_budget* budget;   // may be NULL; borrowed
+  double margin;             // 0 by default; in (-inf, 1)
+  int threads;               // 0: every online core (sysconf)
+  size_t block;              // points per block; 0: 256
+  size_t shard_k, shard_n;   // shard_n = 1 (default): every point
+  int fast;                  // 1 (default): use the linear fast path when every axis allows it
   const ts_waypoints* task;  // a Cartesian task (ik.h) held fixed, or NULL: every point solves
                              // the joint trajectory again (from the spec's seeds, as `traj
                              // --model` does); tr must then be the task solved for m, and the

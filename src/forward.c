@@ -18,8 +18,6 @@ struct ts_fwd_ws {
   int n;
   ts_dyn_ws* dyn;
   // articulated-body algorithm, in the base frame about its origin
-  double (*E)[9];   // rotation of joint frame F_i in the base frame
-  double (*r)[3];   // origin of F_i in the base frame
   double (*S)[6];   // joint axis as a spatial motion
   double (*v)[6];   // body velocity
   double (*c)[6];   // velocity-product acceleration v x S qd
@@ -52,7 +50,7 @@ const char* ts_fwd_method_name(ts_fwd_method m) {
 ts_fwd_ws* ts_fwd_ws_create(const ts_model* m) {
   if (!m || m->n < 1 || m->n > TS_MAX_DOF) return NULL;
   size_t n = (size_t)m->n;
-  size_t per = 9 + 3 + 6 + 6 + 6 + 6 + 27 + 6 + 6 + 1 + 1 + 1 + 1 + n + n + 1 + 1 + 12;
+  size_t per = 6 + 6 + 6 + 6 + 27 + 6 + 6 + 1 + 1 + 1 + 1 + n + n + 1 + 1 + 12;
   ts_fwd_ws* w = calloc(1, sizeof *w + per * n * sizeof(double) + n);
   if (!w) return NULL;
   w->dyn = ts_dyn_ws_create(m);
@@ -65,8 +63,6 @@ ts_fwd_ws* ts_fwd_ws_create(const ts_model* m) {
 #define TS_TAKE(field, k) \
   w->field = (void*)b;    \
   b += (k)*n
-  TS_TAKE(E, 9);
-  TS_TAKE(r, 3);
   TS_TAKE(S, 6);
   TS_TAKE(v, 6);
   TS_TAKE(c, 6);
@@ -103,16 +99,6 @@ static void skew(double S[9], const double r[3]) {
   S[0] = 0, S[1] = -r[2], S[2] = r[1];
   S[3] = r[2], S[4] = 0, S[5] = -r[0];
   S[6] = -r[1], S[7] = r[0], S[8] = 0;
-}
-
-// res = I x for a spatial inertia
-static inline void sp_mul(double res[6], const sp_inertia* I, const double x[6]) {
-  for (int i = 0; i < 3; i++) {
-    res[i] = I->A[3 * i] * x[0] + I->A[3 * i + 1] * x[1] + I->A[3 * i + 2] * x[2] +
-             I->B[3 * i] * x[3] + I->B[3 * i + 1] * x[4] + I->B[3 * i + 2] * x[5];
-    res[3 + i] = I->B[i] * x[0] + I->B[3 + i] * x[1] + I->B[6 + i] * x[2] + I->C[3 * i] * x[3] +
-                 I->C[3 * i + 1] * x[4] + I->C[3 * i + 2] * x[5];
-  }
 }
 
 static double dot6(const double a[6], const double b[6]) {
@@ -157,7 +143,7 @@ static void aba_outward(const ts_model* m, ts_fwd_ws* w, const double* q, const 
   for (int i = 0; i < n; i++) {
     const ts_joint* j = &m->joints[i];
     const ts_joint_derived* d = &j->dv;
-    double *R = w->E[i], *p = w->r[i], *S = w->S[i];
+    double R[9], p[3], *S = w->S[i];
     double t[3];
     ts_m3_mul(R, Rp, d->X_R);
     ts_m3_mulv(t, Rp, d->X_p);

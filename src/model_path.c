@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "drivetrain_yaml.h"
+#include "spatial.h"
 #include "torquesize/path.h"
 
 // flags of a field
@@ -451,26 +452,17 @@ static void stretch_point(double c[3], const double e[3], double k) {
 // stretch a body's inertia about its COM by k along e (see path.h): S = tr(I)/2 1 - I,
 // S' = A S A with A = 1 + (k - 1) e e', I' = tr(S') 1 - S'
 static void stretch_inertia(double in[6], const double e[3], double k) {
-  double I[9] = {in[0], in[3], in[4], in[3], in[1], in[5], in[4], in[5], in[2]};
-  double tr = 0.5 * (in[0] + in[1] + in[2]), S[9], A[9], AS[9], Sp[9];
+  double I[9], S[9], A[9], Sp[9], tr = 0.5 * (in[0] + in[1] + in[2]);
+  ts_m3_from_inertia6(I, in);
   for (int i = 0; i < 9; i++) S[i] = -I[i];
-  for (int i = 0; i < 3; i++) S[4 * i] += tr;
   for (int i = 0; i < 3; i++) {
+    S[4 * i] += tr;
     for (int c = 0; c < 3; c++) A[3 * i + c] = (i == c) + (k - 1.0) * e[i] * e[c];
   }
-  for (int i = 0; i < 3; i++) {
-    for (int c = 0; c < 3; c++) {
-      AS[3 * i + c] = A[3 * i] * S[c] + A[3 * i + 1] * S[3 + c] + A[3 * i + 2] * S[6 + c];
-    }
-  }
-  for (int i = 0; i < 3; i++) {
-    for (int c = 0; c < 3; c++) {
-      Sp[3 * i + c] = AS[3 * i] * A[c] + AS[3 * i + 1] * A[3 + c] + AS[3 * i + 2] * A[6 + c];
-    }
-  }
+  ts_m3_rotate_sym(Sp, A, S);  // A S A' = A S A: A is symmetric
   double t2 = Sp[0] + Sp[4] + Sp[8];
   in[0] = t2 - Sp[0], in[1] = t2 - Sp[4], in[2] = t2 - Sp[8];
-  in[3] = -0.5 * (Sp[1] + Sp[3]), in[4] = -0.5 * (Sp[2] + Sp[6]), in[5] = -0.5 * (Sp[5] + Sp[7]);
+  in[3] = -Sp[1], in[4] = -Sp[2], in[5] = -Sp[5];
 }
 
 // the length rule of path.h for joint i after its segment was scaled by k

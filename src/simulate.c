@@ -618,13 +618,12 @@ ts_status ts_sim_run(const ts_model* m, const ts_torque_profile* p, const ts_sim
           if (!isfinite(b[j]) || !isfinite(bd[j]) || !isfinite(d)) d = INFINITY;
           est = fmax(est, d);
         }
-        if (est <= tol || 2 * msub >= max_steps) break;  // a NaN estimate refines too
+        if (est <= tol || 2 * msub >= max_steps) break;
         msub *= 2;
         memcpy(a, b, sizeof a), memcpy(ad, bd, sizeof ad);
       }
       memcpy(y, b, sizeof y), memcpy(yd, bd, sizeof yd);
       if (!(est <= tol)) st.missed++;
-      if (isnan(est)) est = INFINITY;
       st.err_max = fmax(st.err_max, est);
       st.err_sum += est;
       if (2 * msub < st.steps_min) st.steps_min = 2 * msub;

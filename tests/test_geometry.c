@@ -578,9 +578,10 @@ static void readme_design_example(void** state) {
   assert_int_equal(run("%s check light.yaml t.csv --margin 0.1", TS_CLI), 0);
   assert_int_equal(run("%s modes light.yaml t.csv --min-frequency 9", TS_CLI), 0);
   const char* out = slurp("stdout.txt");
-  if (k_sanitized) out = "   1         10.74         1.3 : 2.5 mm (gears 1.159 mm, tubes 1.341 mm)";
-  assert_non_null(strstr(out, "   1         10.74         1.3"));
-  assert_non_null(strstr(out, ": 2.5 mm (gears 1.159 mm, tubes 1.341 mm)"));
+  if (!k_sanitized) {
+    assert_non_null(strstr(out, "   1         10.74         1.3"));
+    assert_non_null(strstr(out, ": 2.5 mm (gears 1.159 mm, tubes 1.341 mm)"));
+  }
   // the report names the tubes
   assert_int_equal(run("%s report light.yaml t.csv -o rep", TS_CLI), 0);
   const char* tube = k_sanitized ? "Links: shoulder: aluminium tube "

@@ -90,7 +90,7 @@ typedef struct ts_sim_stats {
   double err_max;            // largest local error estimate of one sample interval (rad or m)
   double err_sum;            // their sum over the run
   int steps_min, steps_max;  // fewest and most RK4 steps taken in one interval
-  size_t missed;             // intervals whose estimate stayed above tol at max_steps (or was NaN)
+  size_t missed;             // intervals whose estimate stayed above tol at max_steps (not finite: infinite)
   size_t steps;              // RK4 steps taken, the discarded coarse ones included
   size_t saturated;          // output samples at which some joint's torque was clipped
 } ts_sim_stats;

@@ -533,6 +533,24 @@ static void con_name(char* out, size_t sz, const ts_model* m, const con_def* c) 
   }
 }
 
+// the work model over tr: the metrics into o->jm and every limit as `check` tests it (the lumped
+// actuator's and the drive train's) into o->jc; 0, or -1 when a metric is not finite. (No
+// mass-matrix diagonal: its only use, the largest inertia seen, is checked nowhere.) No allocation.
+static int traj_limits(ts_opt* o, const ts_traj* tr) {
+  ts_model* w = o->work;
+  size_t n = (size_t)w->n;
+  ts_metrics_reset(o->acc);
+  for (size_t k = 0; k < tr->ns; k++) {
+    const double *q = tr->q + k * n, *qd = tr->qd + k * n, *qdd = tr->qdd + k * n;
+    const double* wr = tr->wrench ? tr->wrench + 6 * k : NULL;
+    ts_dyn_inverse_ext(w, o->ws, o->s.method, o->tau, o->terms, q, qd, qdd, wr);
+    ts_metrics_add_ext(o->acc, tr->t[k], q, qd, qdd, o->tau, o->terms, NULL, wr);
+  }
+  if (ts_metrics_result(o->acc, o->jm, NULL) != TS_OK) return -1;
+  (void)ts_check_limits(w, NULL, o->d->margin, o->jm, o->jc);
+  return 0;
+}
+
 // Evaluate design x (natural units) on the work model: *fnat the objective in its own unit,
 // G (ng) the normalised constraints (the epigraph ones without t: peak utilisations go to util),
 // con (ncon, may be NULL) the constraints in full. Updates the best design. Returns 0, or -1 when
@@ -555,18 +573,7 @@ static int eval_design(ts_opt* o, const double* x, double* fnat, double* G, ts_o
   if (ok) {
     // the trajectory through the dynamics and the metrics, as ts_metrics_traj() does it
     size_t n = (size_t)w->n;
-    ts_metrics_reset(o->acc);
-    for (size_t k = 0; k < tr->ns; k++) {
-      const double *q = tr->q + k * n, *qd = tr->qd + k * n, *qdd = tr->qdd + k * n;
-      ts_dyn_inverse_ext(w, o->ws, o->s.method, o->tau, o->terms, q, qd, qdd,
-                         tr->wrench ? tr->wrench + 6 * k : NULL);
-      // (no mass-matrix diagonal: its only use, the largest inertia seen, is checked nowhere)
-      ts_metrics_add_ext(o->acc, tr->t[k], q, qd, qdd, o->tau, o->terms, NULL,
-                         tr->wrench ? tr->wrench + 6 * k : NULL);
-    }
-    ok = ts_metrics_result(o->acc, o->jm, NULL) == TS_OK;
-    // every limit as `check` tests it (the lumped actuator's and the drive train's)
-    if (ok) (void)ts_check_limits(w, NULL, d->margin, o->jm, o->jc);
+    ok = traj_limits(o, tr) == 0;
     // the lowest natural frequency over the poses (free and unstable modes count as 0)
     o->fmin = INFINITY;
     // (a singular M, a joint that moves nothing, counts as 0 too)
@@ -774,23 +781,6 @@ static void nl_constraints(unsigned m, double* res, unsigned n, const double* u,
 
 static size_t alloc_count(size_t n) { return n > 0 ? n : 1; }
 
-// the limits check finds for the work model (the start design) over tr, into o->jc; 0, or -1
-// when a metric is not finite
-static int base_limits(ts_opt* o, const ts_traj* tr) {
-  ts_model* w = o->work;
-  size_t n = (size_t)w->n;
-  ts_metrics_reset(o->acc);
-  for (size_t k = 0; k < tr->ns; k++) {
-    const double *q = tr->q + k * n, *qd = tr->qd + k * n, *qdd = tr->qdd + k * n;
-    const double* wr = tr->wrench ? tr->wrench + 6 * k : NULL;
-    ts_dyn_inverse_ext(w, o->ws, o->s.method, o->tau, o->terms, q, qd, qdd, wr);
-    ts_metrics_add_ext(o->acc, tr->t[k], q, qd, qdd, o->tau, o->terms, NULL, wr);
-  }
-  if (ts_metrics_result(o->acc, o->jm, NULL) != TS_OK) return -1;
-  (void)ts_check_limits(w, NULL, o->d->margin, o->jm, o->jc);
-  return 0;
-}
-
 static ts_status opt_create(ts_opt** out, const ts_model* m, const ts_traj* tr, ts_task* task,
                             ts_traj* ttraj, double speed, const ts_design* d,
                             const ts_opt_settings* settings, char* err, size_t err_sz) {
@@ -838,7 +828,7 @@ static ts_status opt_create(ts_opt** out, const ts_model* m, const ts_traj* tr, 
     goto nomem;
   }
   // which limits are set: those `check` finds at the start design (a drive-train rating given)
-  if (base_limits(o, tr) != 0) {
+  if (traj_limits(o, tr) != 0) {
     if (err && err_sz) snprintf(err, err_sz, "a torque is not a finite number");
     ts_opt_destroy(o);
     return TS_ERR_INPUT;

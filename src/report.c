@@ -48,15 +48,6 @@ static const char* effort_symbol(const ts_joint* j) {
 
 // one sentence on the links made as tubes and the bodies mounted on links, or 0 when there are
 // none: "Links: shoulder: aluminium tube 80 x 4 mm (2.579 kg, E I = 47.64 kN m²); ..."
-// how many limits the check had to test (0: the model sets none)
-static int count_limits(const ts_model* m, const ts_check_result* r) {
-  int k = 0;
-  for (int i = 0; i < m->n; i++) {
-    for (int l = 0; l < TS_LIMIT_COUNT; l++) k += !isnan(r->check[i].limit[l]);
-  }
-  return k;
-}
-
 static int link_geometry(char* out, size_t sz, const ts_model* m) {
   size_t n = 0;
   int any = 0;
@@ -944,7 +935,7 @@ static void write_html(rep* R, FILE* f, ts_status* st) {
       worst = i;
     }
   }
-  int limits = count_limits(m, r);
+  int limits = ts_check_limit_count(r->check, m->n);
   fprintf(f, "<div class=\"verdict %s\">%s",
           !limits   ? "none"
           : r->pass ? "pass"
@@ -1179,9 +1170,10 @@ static void write_md(rep* R, FILE* f) {
   budget_sentence(r, src, sizeof src);
   if (src[0]) fprintf(f, "%s\n\n", src);
   fprintf(f, "**%s**\n\n",
-          !count_limits(m, r) ? "NO LIMITS: the model sets none, so nothing was checked"
-          : r->pass           ? "PASS: every limit holds"
-                              : "FAIL: a limit is exceeded");
+          !ts_check_limit_count(r->check, m->n)
+              ? "NO LIMITS: the model sets none, so nothing was checked"
+          : r->pass ? "PASS: every limit holds"
+                    : "FAIL: a limit is exceeded");
   if (!isnan(r->max_speed_factor)) {
     fprintf(f,
             "Fastest: every limit holds up to %.4g times the speed (%s); a cycle of %.4g s "

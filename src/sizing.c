@@ -832,3 +832,11 @@ done:
   free(jc);
   return st;
 }
+
+int ts_check_limit_count(const ts_joint_check* c, int n) {
+  int k = 0;
+  for (int i = 0; i < n; i++) {
+    for (int l = 0; l < TS_LIMIT_COUNT; l++) k += !isnan(c[i].limit[l]);
+  }
+  return k;
+}

@@ -240,6 +240,10 @@ typedef struct ts_joint_check {
 TS_API int ts_check_limits(const ts_model* m, const ts_budget* budget, double margin,
                            const ts_joint_metrics* jm, ts_joint_check* out);
 
+// How many limits the checks c (n joints) tested: 0 when nothing was set, so that a verdict of
+// "every limit holds" would say nothing ("NO LIMITS").
+TS_API int ts_check_limit_count(const ts_joint_check* c, int n);
+
 //------------------------------------------------------------------------------------------------
 // The fastest the trajectory can run
 //------------------------------------------------------------------------------------------------

@@ -123,11 +123,7 @@ static void print_table(const ts_check_result* r) {
   for (int i = 0; i < m->n; i++) {
     for (int k = 0; k < TS_LIMIT_COUNT; k++) failed += !r->check[i].pass[k];
   }
-  int limits = 0;
-  for (int i = 0; i < m->n; i++) {
-    for (int k = 0; k < TS_LIMIT_COUNT; k++) limits += !isnan(r->check[i].limit[k]);
-  }
-  if (limits == 0) {
+  if (ts_check_limit_count(r->check, m->n) == 0) {
     printf(
         "NO LIMITS: the model sets none (actuator peak, continuous, max_speed, envelope, or a "
         "drive-train rating), so nothing was checked\n");
@@ -465,11 +461,7 @@ int ts_cmd_check(int argc, char** argv) {
   if (baseline) print_baseline(&res, baseline, baseline_path);
   if (find_speed && !json_stdout) {
     if (isnan(max_factor)) {
-      int limits = 0;
-      for (int i = 0; i < m->n; i++) {
-        for (int k = 0; k < TS_LIMIT_COUNT; k++) limits += !isnan(jc[i].limit[k]);
-      }
-      if (!limits) {
+      if (ts_check_limit_count(jc, m->n) == 0) {
         printf("fastest: the model sets no limit, so no speed is too fast (nothing was checked)\n");
       } else if (pass) {
         printf("fastest: no speed factor in [2^-30, 2^30] makes a limit fail\n");

@@ -279,10 +279,7 @@ int ts_cmd_report(int argc, char** argv) {
     goto done;
   }
   int ok = pass && (!cat || sel.all_fit) && (!input || psel.all_fit);
-  int limits = 0;
-  for (int i = 0; i < m->n; i++) {
-    for (int k = 0; k < TS_LIMIT_COUNT; k++) limits += !isnan(jc[i].limit[k]);
-  }
+  int limits = ts_check_limit_count(jc, m->n);
   printf("%s: %s/report.html, %s/report.md, %s/report.json\n",
          !limits && !cat && !input ? "NO LIMITS (nothing was checked)"
          : ok                      ? "PASS"

@@ -20,6 +20,7 @@ enum {
   F_DENSITY = 64,    // only where the link has a density
   F_TUBE = 128,      // only where the link is a tube
   F_PAYLOAD = 256,   // payload.mass: its inertia scales with it
+  F_GEOM = 512,      // moves the tool for given joint positions (ts_path.geometry)
 };
 
 typedef struct field {
@@ -44,7 +45,7 @@ static const field k_joint_fields[] = {
     {"mdh.theta", JOFF(theta), 0, 0, TS_KIN_MDH, F_ANGLE},
     {"origin.xyz", JOFF(xyz), 3, 0, TS_KIN_ORIGIN, 0},
     {"origin.rpy", JOFF(rpy), 3, 0, TS_KIN_ORIGIN, F_ANGLE},
-    {"axis", JOFF(axis), 3, 0, TS_KIN_ORIGIN, 0},
+    {"axis", JOFF(axis), 3, 0, TS_KIN_ORIGIN, F_GEOM},
     {"link.mass", JOFF(link.mass), 0, 0, -1, F_NODENSITY},
     {"link.com", JOFF(link.com), 3, 0, -1, F_NOSHAPE},
     {"link.inertia", JOFF(link.inertia), 6, 0, -1, F_NOSHAPE},
@@ -70,8 +71,8 @@ static const field k_model_fields[] = {
     {"payload.mass", MOFF(payload.mass), 0, 0, -1, F_PAYLOAD},
     {"payload.com", MOFF(payload.com), 3, 0, -1, 0},
     {"payload.inertia", MOFF(payload.inertia), 6, 0, -1, 0},
-    {"tool.xyz", MOFF(tool_xyz), 3, 0, -1, 0},
-    {"tool.rpy", MOFF(tool_rpy), 3, 0, -1, F_ANGLE},
+    {"tool.xyz", MOFF(tool_xyz), 3, 0, -1, F_GEOM},
+    {"tool.rpy", MOFF(tool_rpy), 3, 0, -1, F_ANGLE | F_GEOM},
     {"external.force", MOFF(external.force), 3, 0, -1, 0},
     {"external.moment", MOFF(external.moment), 3, 0, -1, 0},
 };
@@ -251,6 +252,7 @@ static ts_status resolve_field(ts_path* p, const ts_model* m, const ts_joint* j,
   p->angle =
       (hit->flags & F_ANGLE) || ((hit->flags & F_ANGLE_REV) && j && j->type == TS_JOINT_REVOLUTE);
   p->gear = (hit->flags & F_GEAR) != 0;
+  p->geometry = hit->kin >= 0 || (hit->flags & F_GEOM) != 0;
   p->kind = j ? TS_PATH_JOINT_FIELD : TS_PATH_MODEL_FIELD;
   return TS_OK;
 }
@@ -322,6 +324,7 @@ ts_status ts_path_parse(ts_path* out, const ts_model* m, const char* path, char*
                    path, j->name, hint);
     }
     out->kind = TS_PATH_LENGTH;
+    out->geometry = 1;
     out->rule = j->shape == TS_SHAPE_NONE ? k_rule_length : j->n_add > 0 ? k_rule_add : NULL;
     return TS_OK;
   }

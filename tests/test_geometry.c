@@ -639,7 +639,11 @@ static void scaling_rules_warn(void** state) {
           "--vary shoulder.length=0.8:1.0:0.2 -o s.csv",
           TS_CLI, S, S),
       0);
-  assert_true(strstr(slurp("stderr.txt"), "warning") == NULL);  // a point follows its segment
+  // a point follows its segment: no scaling rule; but the joint trajectory is not held
+  assert_null(strstr(slurp("stderr.txt"), "scales"));
+  assert_non_null(strstr(slurp("stderr.txt"),
+                         "warning: --vary shoulder.length changes the arm's "
+                         "geometry under a joint trajectory"));
   run("%s sweep %s/data/ur5e.yaml %s/trajectories/ur5e_pick_place.csv "
       "--vary shoulder_lift_joint.length=0.4:0.45:0.05 -o s.csv",
       TS_CLI, S, S);

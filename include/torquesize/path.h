@@ -82,6 +82,8 @@ typedef struct ts_path {
   int angle;         // 1 when the value is an angle (rad): YAML may give "NUMBER deg"
   int gear;          // 1 for actuator.gear_ratio (setting it marks the ratio as given)
   const char* rule;  // the scaling rule setting it applies (static text, see above), or NULL
+  int geometry;      // 1 when setting it moves the tool for given joint positions (a length, a
+                     // dh, mdh or origin field, an axis, the tool frame)
 } ts_path;
 
 // Resolve path against m. TS_ERR_INPUT for an unknown path or one the model cannot vary, with a

@@ -435,8 +435,7 @@ int ts_cmd_optimize(int argc, char** argv) {
   for (int i = 0; i < d->nvar && !task; i++) {
     // a joint-space trajectory with a kinematic variable: the tool's path moves with the design
     const ts_path* p = &d->var[i].path;
-    if (p->kind == TS_PATH_LENGTH || strstr(p->text, ".dh.") || strstr(p->text, ".mdh.") ||
-        strstr(p->text, ".origin.") || strncmp(p->text, "tool.", 5) == 0) {
+    if (p->geometry) {
       fprintf(stderr,
               "%s:%d:%d: warning: %s changes the arm's geometry under a joint trajectory, which "
               "moves the tool's path with every design; to hold the task, give TRAJ as a "

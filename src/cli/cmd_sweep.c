@@ -281,6 +281,17 @@ int ts_cmd_sweep(int argc, char** argv) {
     goto done;
   }
   set.task = task;
+  for (int i = 0; i < naxes && !task; i++) {
+    // as optimize: a joint-space trajectory with a geometry axis moves the tool's path
+    if (!axes[i].is_speed && axes[i].path.geometry) {
+      fprintf(stderr,
+              "torquesize: warning: --vary %s changes the arm's geometry under a joint trajectory, "
+              "which moves the tool's path with every point; to hold the task, give TRAJ as a "
+              "waypoint spec with tool poses (README \"Cartesian waypoints\")\n",
+              axes[i].path.text);
+      break;
+    }
+  }
   st = ts_sweep_create(&sw, m, tr, axes, naxes, &set, err, sizeof err);
   if (st != TS_OK) {
     if (st == TS_ERR_NOMEM) {
